@@ -1,0 +1,18 @@
+// The subcommands of the gfobench program, each group registering itself on the app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace gfo::cli {
+
+// list problems, describe, eval
+void add_problem_commands(CLI::App& app, CLI::App& list);
+// list solvers, solve
+void add_solver_commands(CLI::App& app, CLI::App& list);
+
+// Thrown by commands for input the user must correct; main prints it and exits with 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace gfo::cli

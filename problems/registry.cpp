@@ -1,0 +1,124 @@
+#include "problems/registry.hpp"
+
+#include <charconv>
+#include <stdexcept>
+
+#include "problems/robot_apr20.hpp"
+#include "problems/suggest.hpp"
+
+namespace gfo {
+
+namespace {
+
+ProblemFamily fixed(std::string name, Problem (*make)(ParameterReader&)) {
+  return {std::move(name), false, {}, 1,
+          [make](std::size_t, ParameterReader& parameters) { return make(parameters); }};
+}
+
+ProblemFamily scalable(std::string name, std::vector<std::size_t> listed, std::size_t min_dimension,
+                       Problem (*make)(std::size_t, ParameterReader&)) {
+  return {std::move(name), true, std::move(listed), min_dimension, make};
+}
+
+std::vector<ProblemFamily> build_families() {
+  return {
+      fixed("robot-apr20-case1", [](ParameterReader& p) { return make_robot_apr20(1, p); }),
+      fixed("robot-apr20-case2", [](ParameterReader& p) { return make_robot_apr20(2, p); }),
+      fixed("robot-apr20-case3", [](ParameterReader& p) { return make_robot_apr20(3, p); }),
+      fixed("robot-apr20-case4", [](ParameterReader& p) { return make_robot_apr20(4, p); }),
+  };
+}
+
+struct ParsedId {
+  const ProblemFamily* family = nullptr;
+  std::size_t dimension = 0;
+  ParameterMap parameters;
+};
+
+[[noreturn]] void unknown_id(std::string_view base) {
+  std::vector<std::string> candidates = listed_problem_ids();
+  for (const auto& family : problem_families())
+    if (family.scalable) candidates.push_back(family.name + "-N");
+  throw std::invalid_argument("unknown problem '" + std::string(base) + "'; closest ids: " +
+                              join_alternatives(closest_matches(base, candidates)) +
+                              " (see 'gfobench list problems')");
+}
+
+ParsedId parse_id(std::string_view id) {
+  ParsedId parsed;
+  const auto colon = id.find(':');
+  const std::string_view base = id.substr(0, colon);
+  if (colon != std::string_view::npos) parsed.parameters = parse_parameter_list(id.substr(colon + 1));
+  for (const auto& family : problem_families()) {
+    if (!family.scalable && family.name == base) {
+      parsed.family = &family;
+      return parsed;
+    }
+  }
+  const auto dash = base.rfind('-');
+  if (dash != std::string_view::npos) {
+    const std::string_view name = base.substr(0, dash);
+    const std::string_view digits = base.substr(dash + 1);
+    for (const auto& family : problem_families()) {
+      if (!family.scalable || family.name != name) continue;
+      std::size_t dimension = 0;
+      const auto [end, error] =
+          std::from_chars(digits.data(), digits.data() + digits.size(), dimension);
+      if (error != std::errc() || end != digits.data() + digits.size() || digits.empty() ||
+          dimension < family.min_dimension)
+        throw std::invalid_argument("problem '" + std::string(base) + "': dimension '" +
+                                    std::string(digits) + "' is not valid; expected a whole number >= " +
+                                    std::to_string(family.min_dimension) + ", as in " +
+                                    family.name + "-10");
+      parsed.family = &family;
+      parsed.dimension = dimension;
+      return parsed;
+    }
+  }
+  for (const auto& family : problem_families()) {
+    if (family.scalable && family.name == base)
+      throw std::invalid_argument("problem '" + family.name + "' is scalable: give its dimension, as in " +
+                                  family.name + "-10");
+  }
+  unknown_id(base);
+}
+
+}  // namespace
+
+const std::vector<ProblemFamily>& problem_families() {
+  static const std::vector<ProblemFamily> families = build_families();
+  return families;
+}
+
+Problem make_problem(std::string_view id) {
+  ParsedId parsed = parse_id(id);
+  const std::string base(id.substr(0, id.find(':')));
+  ParameterReader reader(parsed.parameters, "problem '" + base + "'");
+  Problem problem = parsed.family->make(parsed.dimension, reader);
+  reader.finish();
+  problem.id = parsed.parameters.empty() ? base : base + ":" + format_parameter_list(parsed.parameters);
+  validate(problem);
+  return problem;
+}
+
+std::vector<std::string> listed_problem_ids() {
+  std::vector<std::string> ids;
+  for (const auto& family : problem_families()) {
+    if (!family.scalable) {
+      ids.push_back(family.name);
+      continue;
+    }
+    for (std::size_t dimension : family.listed_dimensions)
+      ids.push_back(family.name + "-" + std::to_string(dimension));
+  }
+  return ids;
+}
+
+std::vector<ParameterDoc> problem_parameter_docs(std::string_view id) {
+  ParsedId parsed = parse_id(id.substr(0, id.find(':')));
+  ParameterReader reader({}, std::string(id));
+  parsed.family->make(parsed.dimension, reader);
+  return reader.docs();
+}
+
+}  // namespace gfo

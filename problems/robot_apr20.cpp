@@ -1,0 +1,308 @@
+#include "problems/robot_apr20.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace gfo {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string position_text(double x, double y) {
+  return "(" + format_real(x) + ", " + format_real(y) + ") m";
+}
+
+}  // namespace
+
+RobotApr20Config robot_apr20_case_config(int case_number) {
+  RobotApr20Config config;  // Section 4.1
+  switch (case_number) {
+    case 1:  // the existing robot
+      break;
+    case 2:  // centre of gravity T7 at joint D
+      config.d_m = 0.0;
+      break;
+    case 3:  // no payload
+      config.m7_kg = 87.43;
+      config.d_m = 0.12236;
+      break;
+    case 4:  // only the spring of link 5
+      config.d_m = 0.0;
+      config.spring2 = false;
+      break;
+    default:
+      throw std::invalid_argument("robot-apr20: case " + std::to_string(case_number) +
+                                  " does not exist; expected 1, 2, 3 or 4");
+  }
+  return config;
+}
+
+std::vector<double> robot_apr20_table2_design(int case_number) {
+  switch (case_number) {  // Table 2, rows k1 .. phi20
+    case 1:
+      return {64957.72, 0.3595802, -0.04250812, 0.2047589, 0.2047383,
+              23157.98, 0.299869,  -0.01765858, 0.08741526, 3.331267};
+    case 2:
+      return {77470.14, 0.325919,  0.01328951,  0.1753409,  -0.07568362,
+              6885.527, 0.1778149, 0.001941306, 0.02669327, 3.143471};
+    case 3:
+      return {60332.34, 0.3582281, 0.07142384,  0.1961656,  -0.3489188,
+              9764.061, 0.331819,  0.004234375, 0.09313436, 3.061444};
+    case 4:
+      return {58951.69, 0.3801751, 0.03219239, 0.2276097, -0.1374789};
+    default:
+      robot_apr20_case_config(case_number);  // throws
+      return {};
+  }
+}
+
+double robot_apr20_table2_fav(int case_number) {
+  robot_apr20_case_config(case_number);  // validates the case
+  if (case_number == 1) return 3.15;
+  if (case_number == 4) return 46.09412;
+  return kNaN;  // withheld by the paper
+}
+
+RobotApr20Model::RobotApr20Model(const RobotApr20Config& config) : config_(config) {
+  const RobotApr20Config& c = config_;
+  if (c.grid_x < 1 || c.grid_y < 1)
+    throw std::invalid_argument("robot-apr20: grid is " + std::to_string(c.grid_x) + " x " +
+                                std::to_string(c.grid_y) + "; expected at least 1 x 1 points");
+  for (const auto& [name, value] : {std::pair{"a", c.a_m}, {"b", c.b_m}, {"l6", c.l6_m},
+                                    {"l8", c.l8_m}, {"e1", c.e1_m}, {"e2", c.e2_m}}) {
+    if (!(value > 0.0))
+      throw std::invalid_argument(std::string("robot-apr20: ") + name + " is " +
+                                  format_real(value) + " m; expected a positive length");
+  }
+  if (c.x_min_m > c.x_max_m || c.y_min_m > c.y_max_m)
+    throw std::invalid_argument("robot-apr20: working area x in [" + format_real(c.x_min_m) +
+                                ", " + format_real(c.x_max_m) + "], y in [" +
+                                format_real(c.y_min_m) + ", " + format_real(c.y_max_m) +
+                                "] is empty; expected min <= max");
+
+  const double g5 = c.m5_kg * c.gravity_m_per_s2, g6 = c.m6_kg * c.gravity_m_per_s2;
+  const double g7 = c.m7_kg * c.gravity_m_per_s2, g8 = c.m8_kg * c.gravity_m_per_s2;
+  const double a = c.a_m, b = c.b_m;
+  // The design-independent brackets of (10) and (11).
+  const double kx = g5 * c.p_m / a + g6 + c.l5_m * g7 / a - g6 * c.q_m / c.l6_m -
+                    g8 * c.c_m / c.l8_m - g7 * c.d_m / b + c.l5_m * g8 * c.c_m / (a * c.l8_m);
+  const double ky = -c.l5_m * c.c_m * g8 / (a * c.l8_m) + g8 * c.c_m / c.l8_m - c.l5_m * g7 / a -
+                    g5 * c.p_m / a - g6;
+  const double ky_link7 = g7 * c.d_m / b + g6 * c.q_m / c.l6_m;
+
+  const auto n = static_cast<std::size_t>(c.grid_x) * static_cast<std::size_t>(c.grid_y);
+  for (auto* column : {&grid_.x, &grid_.y, &grid_.cos_phi1, &grid_.sin_phi1, &grid_.cos_v,
+                       &grid_.sin_v, &grid_.f0x, &grid_.f0y, &grid_.u5x, &grid_.u5y, &grid_.u7x,
+                       &grid_.u7y})
+    column->reserve(n);
+  const auto step = [](double lo, double hi, int count, int i) {
+    return count == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / (count - 1);
+  };
+  for (int iy = 0; iy < c.grid_y; ++iy) {
+    for (int ix = 0; ix < c.grid_x; ++ix) {
+      const double x = step(c.x_min_m, c.x_max_m, c.grid_x, ix);
+      const double y = step(c.y_min_m, c.y_max_m, c.grid_y, iy);
+      const double reach = std::hypot(x, y);
+      if (!(reach > 0.0) || reach > 2.0 * a)
+        throw std::invalid_argument("robot-apr20: grid point " + position_text(x, y) +
+                                    " is out of the arm's reach: |C| = " + format_real(reach) +
+                                    " m; expected 0 < |C| <= 2a = " + format_real(2 * a) + " m");
+      const double phi2 = 2.0 * std::asin(reach / (2.0 * a));                // (12)
+      const double phi1 = std::numbers::pi / 2 + phi2 / 2 - std::asin(y / reach);  // (13)
+      const double sf2 = std::sin(phi2);
+      if (std::abs(sf2) < 1e-12)
+        throw std::invalid_argument("robot-apr20: grid point " + position_text(x, y) +
+                                    " has sin(phi2) = 0, where (10) and (11) are singular");
+      const double cf1 = std::cos(phi1), sf1 = std::sin(phi1);
+      const double cv = std::cos(phi1 - phi2), sv = std::sin(phi1 - phi2);
+      grid_.x.push_back(x);
+      grid_.y.push_back(y);
+      grid_.cos_phi1.push_back(cf1);
+      grid_.sin_phi1.push_back(sf1);
+      grid_.cos_v.push_back(cv);
+      grid_.sin_v.push_back(sv);
+      // (10): Fx = [cf1 cv kx + cv M5P / a + cf1 M7P / b] / sf2
+      grid_.f0x.push_back(cf1 * cv * kx / sf2);
+      grid_.u5x.push_back(cv / (a * sf2));
+      grid_.u7x.push_back(cf1 / (b * sf2));
+      // (11): Fy = [cf1 sv ky - sv M5P / a + sf1 cv ky_link7 - sf1 M7P / b] / sf2 + G8
+      grid_.f0y.push_back((cf1 * sv * ky + sf1 * cv * ky_link7) / sf2 + g8);
+      grid_.u5y.push_back(-sv / (a * sf2));
+      grid_.u7y.push_back(-sf1 / (b * sf2));
+    }
+  }
+}
+
+template <bool kPrinted, bool kSpring2, bool kStore>
+double RobotApr20Model::sum_force(std::span<const double> design, double* fx_out,
+                                  double* fy_out) const {
+  const RobotApr20Config& c = config_;
+  const double k1 = design[0], l01 = design[1], lx1 = design[2], ly1 = design[3];
+  const double phi10 = design[4];
+  const double k2 = kSpring2 ? design[5] : 0.0, l02 = kSpring2 ? design[6] : 0.0;
+  const double lx2 = kSpring2 ? design[7] : 0.0, ly2 = kSpring2 ? design[8] : 0.0;
+  const double phi20 = kSpring2 ? design[9] : 0.0;
+  const double e1 = c.e1_m, e2 = c.e2_m;
+
+  const double l1t = std::hypot(lx1, ly1) + c.tm1_m;       // (15)
+  const double l2t = std::hypot(e2 + ly2, lx2) + c.tm2_m;  // (16)
+  // Spring force per unit length is k * (l0 - (lT - length)); its lever arm on the link is e.
+  const double k1e1 = k1 * e1, slack1 = l01 - l1t;
+  const double k2e2 = k2 * e2, slack2 = l02 - l2t;
+  const double c10 = std::cos(phi10), s10 = std::sin(phi10);
+  const double c20 = std::cos(phi20), s20 = std::sin(phi20);
+
+  const Grid& g = grid_;
+  const std::size_t n = g.size();
+  const double* cf1 = g.cos_phi1.data();
+  const double* sf1 = g.sin_phi1.data();
+  const double* cv = g.cos_v.data();
+  const double* sv = g.sin_v.data();
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (std::size_t i = 0; i < n; ++i) {
+    // (6a)-(6d) with alpha = phi1 + phi10. With beta1 = arctan(b1/b2), sin(beta1 + pi/2 - alpha)
+    // = sign(b2) (b2 cos(alpha) + b1 sin(alpha)) / r1 = sign(b2) (ly1 cos(alpha) - lx1
+    // sin(alpha)) / r1, where r1 = sqrt(b1^2 + b2^2); atan2 drops the sign(b2).
+    const double ca = cf1[i] * c10 - sf1[i] * s10;
+    const double sa = sf1[i] * c10 + cf1[i] * s10;
+    const double b1 = e1 * ca - lx1;
+    const double b2 = ly1 - e1 * sa;
+    const double r1 = std::sqrt(b1 * b1 + b2 * b2);
+    const double inv1 = kPrinted ? b2 / (std::abs(b2) * r1) : 1.0 / r1;
+    const double m5p = -k1e1 * (slack1 + r1) * (ly1 * ca - lx1 * sa) * inv1;
+    double fx = g.f0x[i] + g.u5x[i] * m5p;
+    double fy = g.f0y[i] + g.u5y[i] * m5p;
+    if constexpr (kSpring2) {
+      // (5a)-(5d) with psi = 3 pi/2 - phi20 - (phi1 - phi2): cos(psi) = -sin(theta), sin(psi)
+      // = -cos(theta), theta = phi20 + phi1 - phi2; sin(psi - beta2) = sign(a1) (ly2 sin(psi)
+      // - lx2 cos(psi)) / r2.
+      const double ct = c20 * cv[i] - s20 * sv[i];
+      const double st = s20 * cv[i] + c20 * sv[i];
+      const double cpsi = -st, spsi = -ct;
+      const double a1 = e2 * cpsi + ly2;
+      const double a2 = e2 * spsi + lx2;
+      const double r2 = std::sqrt(a1 * a1 + a2 * a2);
+      const double inv2 = kPrinted ? a1 / (std::abs(a1) * r2) : 1.0 / r2;
+      const double m7p = k2e2 * (slack2 + r2) * (ly2 * spsi - lx2 * cpsi) * inv2;
+      fx += g.u7x[i] * m7p;
+      fy += g.u7y[i] * m7p;
+    }
+    if constexpr (kStore) {
+      fx_out[i] = fx;
+      fy_out[i] = fy;
+    }
+    sum += std::sqrt(fx * fx + fy * fy);
+  }
+  return sum;
+}
+
+double RobotApr20Model::sum_force(std::span<const double> design, double* fx, double* fy) const {
+  const bool printed = config_.arctan == ArctanReading::printed;
+  if (fx != nullptr) {
+    if (config_.spring2)
+      return printed ? sum_force<true, true, true>(design, fx, fy)
+                     : sum_force<false, true, true>(design, fx, fy);
+    return printed ? sum_force<true, false, true>(design, fx, fy)
+                   : sum_force<false, false, true>(design, fx, fy);
+  }
+  if (config_.spring2)
+    return printed ? sum_force<true, true, false>(design, fx, fy)
+                   : sum_force<false, true, false>(design, fx, fy);
+  return printed ? sum_force<true, false, false>(design, fx, fy)
+                 : sum_force<false, false, false>(design, fx, fy);
+}
+
+double RobotApr20Model::average_force(std::span<const double> design) const {
+  return sum_force(design, nullptr, nullptr) / static_cast<double>(grid_.size());  // (14)
+}
+
+std::vector<GridForce> RobotApr20Model::force_field(std::span<const double> design) const {
+  std::vector<double> fx(grid_.size()), fy(grid_.size());
+  sum_force(design, fx.data(), fy.data());
+  std::vector<GridForce> field(grid_.size());
+  for (std::size_t i = 0; i < grid_.size(); ++i) field[i] = {grid_.x[i], grid_.y[i], fx[i], fy[i]};
+  return field;
+}
+
+Problem make_robot_apr20(int case_number, ParameterReader& p) {
+  RobotApr20Config c = robot_apr20_case_config(case_number);
+  const int grid = static_cast<int>(
+      p.integer("grid", 19, "grid points per side of the working area (19: the paper's 1 cm)", 1,
+                2000));
+  c.grid_x = static_cast<int>(p.integer("grid_x", grid, "grid points along x", 1, 2000));
+  c.grid_y = static_cast<int>(p.integer("grid_y", grid, "grid points along y", 1, 2000));
+  c.arctan = p.choice("arctan", "printed", {"printed", "geometric"},
+                      "reading of beta1, beta2: the paper's arctan(b1/b2) or atan2(b1, b2)") ==
+                     "printed"
+                 ? ArctanReading::printed
+                 : ArctanReading::geometric;
+  const auto length = [&](const char* name, double& field, const char* what) {
+    field = p.real(name, field, std::string(what) + " [m]");
+  };
+  const auto mass = [&](const char* name, double& field, const char* what) {
+    field = p.real(name, field, std::string(what) + " [kg]", 0.0);
+  };
+  mass("m5", c.m5_kg, "mass of link 5");
+  mass("m6", c.m6_kg, "mass of link 6");
+  mass("m7", c.m7_kg, "mass of link 7 with gripper and payload");
+  mass("m8", c.m8_kg, "mass of link 8");
+  length("l5", c.l5_m, "length of link 5");
+  length("l6", c.l6_m, "length of link 6");
+  length("l8", c.l8_m, "length of link 8");
+  length("a", c.a_m, "AZ");
+  length("b", c.b_m, "DB");
+  length("c", c.c_m, "CT8, centre of gravity of link 8");
+  length("d", c.d_m, "DT7, centre of gravity of link 7");
+  length("p", c.p_m, "ZT5, centre of gravity of link 5");
+  length("q", c.q_m, "AT6, centre of gravity of link 6");
+  length("tm1", c.tm1_m, "permissible deflection of spring 1");
+  length("tm2", c.tm2_m, "permissible deflection of spring 2");
+  length("e1", c.e1_m, "ZT, lever of spring 1");
+  length("e2", c.e2_m, "ZW, lever of spring 2");
+  c.gravity_m_per_s2 = p.real("g", c.gravity_m_per_s2, "acceleration of gravity [m/s^2]", 0.0);
+  length("x_min", c.x_min_m, "working area, smallest x of C");
+  length("x_max", c.x_max_m, "working area, largest x of C");
+  length("y_min", c.y_min_m, "working area, smallest y of C");
+  length("y_max", c.y_max_m, "working area, largest y of C");
+
+  auto model = std::make_shared<const RobotApr20Model>(c);
+
+  Problem problem;
+  problem.description = "APR 20 robot spring balancing, case " + std::to_string(case_number) +
+                        ": mean gripper force fav (14) over a " + std::to_string(c.grid_x) +
+                        " x " + std::to_string(c.grid_y) + " grid, " +
+                        (c.arctan == ArctanReading::printed ? "printed arctan (the paper's model)"
+                                                            : "geometric atan2");
+  problem.source =
+      "Segla, Kalker-Kalkman, Schwab, Statical balancing of a robot mechanism with the aid of a "
+      "genetic algorithm, Mechanism and Machine Theory 33 (1998) 163-174; Table 1 bounds";
+  // Table 1.
+  problem.variables = {{"k1", "N/m"}, {"l01", "m"}, {"lx1", "m"}, {"ly1", "m"}, {"phi10", "rad"}};
+  problem.lower = {0.0, 0.15, -0.08, 0.035, -0.3491};
+  problem.upper = {4'000'000.0, 0.4, 0.08, 0.234, 0.3491};
+  if (c.spring2) {
+    problem.variables.insert(problem.variables.end(), {{"k2", "N/m"},
+                                                       {"l02", "m"},
+                                                       {"lx2", "m"},
+                                                       {"ly2", "m"},
+                                                       {"phi20", "rad"}});
+    problem.lower.insert(problem.lower.end(), {0.0, 0.1, -0.04, 0.024, 2.7925});
+    problem.upper.insert(problem.upper.end(), {600'000.0, 0.45, 0.04, 0.18, 3.4906});
+  }
+  problem.lower_bound = 0.0;  // every force vanishes in the ideal balancing (Section 1)
+  std::vector<double> table2 = robot_apr20_table2_design(case_number);
+  const double published = robot_apr20_table2_fav(case_number);
+  problem.best_known = BestKnown{
+      model->average_force(table2), table2,
+      "Table 2's design evaluated by this model" +
+          (std::isnan(published) ? std::string(" (the paper withholds its fav)")
+                                 : " (the paper prints fav = " + format_real(published) + " N)")};
+  problem.objective = [model](std::span<const double> x) { return model->average_force(x); };
+  return problem;
+}
+
+}  // namespace gfo

@@ -1,0 +1,139 @@
+#include "solvers/evaluator.hpp"
+
+#include "problems/parameters.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace gfo {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}  // namespace
+
+Evaluator::Evaluator(const Problem& problem, const StopRules& rules)
+    : problem_(problem), rules_(rules), start_(Clock::now()), g_scratch_(problem.num_constraints) {
+  if (!problem_.objective) throw std::invalid_argument("problem '" + problem_.id + "' has no objective");
+}
+
+void check_point(const Problem& problem, std::span<const double> x) {
+  if (x.size() != problem.dimension())
+    throw std::invalid_argument("point of size " + std::to_string(x.size()) + " given to problem '" +
+                                problem.id + "'; expected " + std::to_string(problem.dimension()));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!(x[i] >= problem.lower[i] && x[i] <= problem.upper[i]))
+      throw std::invalid_argument("coordinate " + std::to_string(i + 1) + " = " +
+                                  format_real(x[i]) + " is outside the box [" +
+                                  format_real(problem.lower[i]) + ", " +
+                                  format_real(problem.upper[i]) + "] of problem '" +
+                                  problem.id + "'");
+  }
+}
+
+void Evaluator::check_budget() {
+  if (evaluations_ >= rules_.budget) {
+    stop_reason_ = StopReason::budget_exhausted;
+    throw StopRequested{StopReason::budget_exhausted};
+  }
+}
+
+double Evaluator::record(std::span<const double> x, double f, std::span<const double> g) {
+  ++evaluations_;
+  if (recorded_points_.size() < rules_.record_points) recorded_points_.emplace_back(x.begin(), x.end());
+  double violation = 0.0;
+  for (const double gi : g) violation += gi > 0.0 ? gi : (std::isnan(gi) ? kInfinity : 0.0);
+  if (!std::isfinite(f)) return kInfinity;
+  if (violation == 0.0 && f < best_f_) {
+    best_f_ = f;
+    best_x_.assign(x.begin(), x.end());
+    trace_.push_back({evaluations_, f});
+    if (rules_.target && f <= *rules_.target) stop_reason_ = StopReason::target_reached;
+  }
+  return f + kPenaltyWeight * violation;
+}
+
+void Evaluator::check_after_evaluation() {
+  if (!stop_reason_ && rules_.max_wall_seconds &&
+      std::chrono::duration<double>(Clock::now() - start_).count() >= *rules_.max_wall_seconds)
+    stop_reason_ = StopReason::time_limit;
+  if (stop_reason_) throw StopRequested{*stop_reason_};
+}
+
+double Evaluator::operator()(std::span<const double> x) {
+  check_budget();
+  check_point(problem_, x);
+  const auto begin = Clock::now();
+  double f;
+  try {
+    f = problem_.objective(x);
+    if (problem_.is_constrained()) problem_.constraints(x, g_scratch_);
+  } catch (...) {
+    ++evaluations_;  // a failed evaluation is still spent
+    throw;
+  }
+  objective_seconds_ += std::chrono::duration<double>(Clock::now() - begin).count();
+  const double value = record(x, f, g_scratch_);
+  check_after_evaluation();
+  return value;
+}
+
+void Evaluator::evaluate_batch(std::span<const double> xs, std::span<double> values) {
+  const std::size_t n = dimension();
+  if (xs.size() != values.size() * n)
+    throw std::invalid_argument("batch of " + std::to_string(xs.size()) + " coordinates for " +
+                                std::to_string(values.size()) + " values of problem '" +
+                                problem_.id + "'; expected " + std::to_string(values.size() * n));
+  check_budget();
+  const std::size_t count = std::min<std::uint64_t>(values.size(), remaining());
+  for (std::size_t i = 0; i < count; ++i) check_point(problem_, xs.subspan(i * n, n));
+
+  const auto points = xs.first(count * n);
+  const auto out = values.first(count);
+  const std::size_t m = problem_.num_constraints;
+  std::vector<double> g(count * m);
+  const auto begin = Clock::now();
+  try {
+    if (problem_.objective_batch) {
+      problem_.objective_batch(points, out);
+    } else {
+      for (std::size_t i = 0; i < count; ++i) out[i] = problem_.objective(points.subspan(i * n, n));
+    }
+    for (std::size_t i = 0; i < count && m > 0; ++i)
+      problem_.constraints(points.subspan(i * n, n), std::span<double>(g).subspan(i * m, m));
+  } catch (...) {
+    evaluations_ += count;  // the batch is spent
+    throw;
+  }
+  objective_seconds_ += std::chrono::duration<double>(Clock::now() - begin).count();
+
+  for (std::size_t i = 0; i < count; ++i)
+    out[i] = record(points.subspan(i * n, n), out[i], std::span<const double>(g).subspan(i * m, m));
+  for (std::size_t i = count; i < values.size(); ++i) values[i] = kInfinity;
+  if (count < values.size()) stop_reason_ = StopReason::budget_exhausted;
+  check_after_evaluation();
+}
+
+double Evaluator::evaluate_with_constraints(std::span<const double> x, std::span<double> g) {
+  check_budget();
+  check_point(problem_, x);
+  if (g.size() != problem_.num_constraints)
+    throw std::invalid_argument("constraint buffer of size " + std::to_string(g.size()) +
+                                " for problem '" + problem_.id + "'; expected " +
+                                std::to_string(problem_.num_constraints));
+  const auto begin = Clock::now();
+  double f;
+  try {
+    f = problem_.objective(x);
+    if (problem_.is_constrained()) problem_.constraints(x, g);
+  } catch (...) {
+    ++evaluations_;
+    throw;
+  }
+  objective_seconds_ += std::chrono::duration<double>(Clock::now() - begin).count();
+  record(x, f, g);
+  check_after_evaluation();
+  return std::isfinite(f) ? f : kInfinity;
+}
+
+}  // namespace gfo

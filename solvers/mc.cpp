@@ -1,0 +1,39 @@
+#include "solvers/mc.hpp"
+
+#include <stdexcept>
+
+#include "solvers/random.hpp"
+
+namespace gfo {
+
+void MonteCarloOptions::read(ParameterReader& reader) {
+  batch_size = reader.integer("batch_size", batch_size, "points drawn and evaluated together");
+}
+
+void MonteCarloOptions::validate() const {
+  if (batch_size < 1)
+    throw std::invalid_argument("mc: batch_size is " + std::to_string(batch_size) +
+                                "; expected at least 1");
+}
+
+MonteCarlo::MonteCarlo(const Options& options)
+    : Solver("mc", options_map(options)), options_(options) {
+  options_.validate();
+}
+
+std::string MonteCarlo::minimize(Evaluator& evaluator, std::uint64_t seed) const {
+  Rng rng(seed);
+  const std::size_t n = evaluator.dimension();
+  const auto lower = evaluator.lower();
+  const auto upper = evaluator.upper();
+  const auto batch = static_cast<std::size_t>(options_.batch_size);
+  std::vector<double> points(batch * n), values(batch);
+  for (;;) {  // ends when the evaluator's budget, target or time limit stops it
+    const std::size_t count = std::min<std::uint64_t>(batch, evaluator.remaining());
+    for (std::size_t i = 0; i < count; ++i)
+      for (std::size_t j = 0; j < n; ++j) points[i * n + j] = rng.uniform(lower[j], upper[j]);
+    evaluator.evaluate_batch(std::span(points).first(count * n), std::span(values).first(count));
+  }
+}
+
+}  // namespace gfo

@@ -1,0 +1,36 @@
+#include "solvers/random.hpp"
+
+namespace gfo {
+
+namespace {
+__extension__ using uint128 = unsigned __int128;
+}  // namespace
+
+std::uint64_t derive_seed(std::uint64_t base, std::string_view part) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a of the text, then mixed with base
+  for (const char c : part) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  return derive_seed(base, hash);
+}
+
+std::uint64_t derive_seed(std::uint64_t base, std::uint64_t part) {
+  std::uint64_t state = base ^ (part * 0x9e3779b97f4a7c15ULL);
+  splitmix64(state);
+  return splitmix64(state);
+}
+
+std::uint64_t Rng::below(std::uint64_t n) {
+  std::uint64_t x = (*this)();
+  uint128 m = static_cast<uint128>(x) * n;
+  auto low = static_cast<std::uint64_t>(m);
+  if (low < n) {
+    const std::uint64_t threshold = -n % n;
+    while (low < threshold) {
+      x = (*this)();
+      m = static_cast<uint128>(x) * n;
+      low = static_cast<std::uint64_t>(m);
+    }
+  }
+  return static_cast<std::uint64_t>(m >> 64);
+}
+
+}  // namespace gfo

@@ -1,0 +1,55 @@
+#include "solvers/registry.hpp"
+
+#include <stdexcept>
+
+#include "problems/suggest.hpp"
+#include "solvers/mc.hpp"
+
+namespace gfo {
+
+namespace {
+
+// Reads S::Options (defaults for what is absent) and builds S, which validates them.
+template <typename S>
+std::unique_ptr<Solver> make(ParameterReader& reader) {
+  typename S::Options options;
+  options.read(reader);
+  return std::make_unique<S>(options);
+}
+
+const SolverInfo& find(std::string_view id) {
+  std::vector<std::string> ids;
+  for (const auto& info : solver_infos()) {
+    if (info.id == id) return info;
+    ids.push_back(info.id);
+  }
+  throw std::invalid_argument("unknown solver '" + std::string(id) + "'; closest ids: " +
+                              join_alternatives(closest_matches(id, ids)) +
+                              " (see 'gfobench list solvers')");
+}
+
+}  // namespace
+
+const std::vector<SolverInfo>& solver_infos() {
+  static const std::vector<SolverInfo> infos = {
+      {"mc", "monte-carlo", "pure Monte Carlo: uniform samples in the box", make<MonteCarlo>},
+  };
+  return infos;
+}
+
+std::unique_ptr<Solver> make_solver(std::string_view id, const ParameterMap& options) {
+  const SolverInfo& info = find(id);
+  ParameterReader reader(options, "solver '" + info.id + "'");
+  std::unique_ptr<Solver> solver = info.make(reader);
+  reader.finish();
+  return solver;
+}
+
+std::vector<ParameterDoc> solver_option_docs(std::string_view id) {
+  const SolverInfo& info = find(id);
+  ParameterReader reader({}, "solver '" + info.id + "'");
+  info.make(reader);
+  return reader.docs();
+}
+
+}  // namespace gfo

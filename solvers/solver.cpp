@@ -1,0 +1,119 @@
+#include "solvers/solver.hpp"
+
+#include <time.h>
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
+
+namespace gfo {
+
+namespace {
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+Termination from_stop(StopReason reason) {
+  switch (reason) {
+    case StopReason::budget_exhausted:
+      return Termination::budget_exhausted;
+    case StopReason::target_reached:
+      return Termination::target_reached;
+    case StopReason::time_limit:
+      return Termination::time_limit;
+  }
+  return Termination::failed;
+}
+
+constexpr std::pair<Termination, std::string_view> kTerminationNames[] = {
+    {Termination::not_run, "not_run"},
+    {Termination::budget_exhausted, "budget_exhausted"},
+    {Termination::target_reached, "target_reached"},
+    {Termination::time_limit, "time_limit"},
+    {Termination::converged, "converged"},
+    {Termination::failed, "failed"},
+};
+
+}  // namespace
+
+std::string_view to_string(Termination termination) {
+  for (const auto& [value, name] : kTerminationNames)
+    if (value == termination) return name;
+  return "unknown";
+}
+
+Termination termination_from_string(std::string_view name) {
+  for (const auto& [value, text] : kTerminationNames)
+    if (text == name) return value;
+  throw std::invalid_argument("unknown termination '" + std::string(name) + "'");
+}
+
+RunResult solve(const Problem& problem, const Solver& solver, const RunOptions& options) {
+  RunResult result;
+  result.problem = problem.id;
+  result.solver = solver.id();
+  result.seed = options.seed;
+  result.budget = options.budget;
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_seconds();
+  Evaluator evaluator(problem, StopRules{options.budget, options.target, options.max_wall_seconds,
+                                         options.record_points});
+  try {
+    if (options.budget == 0) throw StopRequested{StopReason::budget_exhausted};
+    result.message = solver.minimize(evaluator, options.seed);
+    // The solver returned by itself; it may have done so on reaching a rule the evaluator
+    // enforces too (NLopt's maxeval and stopval), which then names the termination.
+    if (evaluator.stop_reason()) {
+      result.termination = from_stop(*evaluator.stop_reason());
+    } else if (evaluator.evaluations() >= options.budget) {
+      result.termination = Termination::budget_exhausted;
+    } else if (options.target && evaluator.best_f() <= *options.target) {
+      result.termination = Termination::target_reached;
+    } else {
+      result.termination = Termination::converged;
+    }
+  } catch (const StopRequested& stop) {
+    result.termination = from_stop(stop.reason);
+    result.message.clear();
+  } catch (const std::exception& error) {
+    result.termination = Termination::failed;
+    result.message = error.what();
+  } catch (...) {
+    result.termination = Termination::failed;
+    result.message = "unknown exception";
+  }
+  if (result.termination != Termination::converged && result.termination != Termination::failed &&
+      result.message.empty())
+    result.message = std::string(to_string(result.termination));
+
+  result.cpu_seconds = thread_cpu_seconds() - cpu_start;
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.evaluations = evaluator.evaluations();
+  result.best_f = evaluator.best_f();
+  result.best_x = evaluator.best_x();
+  result.trace = evaluator.trace();
+  result.objective_seconds = evaluator.objective_seconds();
+  result.sampled_points = evaluator.recorded_points();
+  return result;
+}
+
+std::string brief_report(const RunResult& result) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%s on %s: best %.10g after %llu of %llu evaluations (%s%s%s), %.3g s",
+                result.solver.c_str(), result.problem.c_str(), result.best_f,
+                static_cast<unsigned long long>(result.evaluations),
+                static_cast<unsigned long long>(result.budget),
+                std::string(to_string(result.termination)).c_str(),
+                result.message.empty() || result.message == to_string(result.termination) ? "" : ": ",
+                result.message == to_string(result.termination) ? "" : result.message.c_str(),
+                result.wall_seconds);
+  return line;
+}
+
+}  // namespace gfo

@@ -1,0 +1,10 @@
+include(GoogleTest)
+
+# gfo_test(NAME source... ) : one test program per source file group, discovered by ctest.
+function(gfo_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE gfo::problems gfo::solvers GTest::gtest_main Threads::Threads ${GFO_TEST_LIBRARIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# One line per test file; tests/ mirrors the source tree by name.
