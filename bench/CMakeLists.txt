@@ -3,4 +3,5 @@ add_library(gfo_reference robot_apr20_reference.cpp)
 add_library(gfo::reference ALIAS gfo_reference)
 target_link_libraries(gfo_reference PUBLIC gfo::problems)
 
+add_subdirectory(campaign)
 add_subdirectory(cli)
