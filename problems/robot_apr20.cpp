@@ -10,6 +10,8 @@ namespace gfo {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// |b2|, |a1| or a spring length below this times the lever e counts as zero.
+constexpr double kSingularRelative = 1e-12;
 
 std::string position_text(double x, double y) {
   return "(" + format_real(x) + ", " + format_real(y) + ") m";
@@ -43,7 +45,7 @@ RobotApr20Config robot_apr20_case_config(int case_number) {
 std::vector<double> robot_apr20_table2_design(int case_number) {
   switch (case_number) {  // Table 2, rows k1 .. phi20
     case 1:
-      return {64957.72, 0.3595802, -0.04250812, 0.2047589, 0.2047383,
+      return {64957.72, 0.3595802, -0.04250812, 0.2047589,  0.2047383,
               23157.98, 0.299869,  -0.01765858, 0.08741526, 3.331267};
     case 2:
       return {77470.14, 0.325919,  0.01328951,  0.1753409,  -0.07568362,
@@ -71,17 +73,20 @@ RobotApr20Model::RobotApr20Model(const RobotApr20Config& config) : config_(confi
   if (c.grid_x < 1 || c.grid_y < 1)
     throw std::invalid_argument("robot-apr20: grid is " + std::to_string(c.grid_x) + " x " +
                                 std::to_string(c.grid_y) + "; expected at least 1 x 1 points");
-  for (const auto& [name, value] : {std::pair{"a", c.a_m}, {"b", c.b_m}, {"l6", c.l6_m},
-                                    {"l8", c.l8_m}, {"e1", c.e1_m}, {"e2", c.e2_m}}) {
+  for (const auto& [name, value] : {std::pair{"a", c.a_m},
+                                    {"b", c.b_m},
+                                    {"l6", c.l6_m},
+                                    {"l8", c.l8_m},
+                                    {"e1", c.e1_m},
+                                    {"e2", c.e2_m}}) {
     if (!(value > 0.0))
       throw std::invalid_argument(std::string("robot-apr20: ") + name + " is " +
                                   format_real(value) + " m; expected a positive length");
   }
   if (c.x_min_m > c.x_max_m || c.y_min_m > c.y_max_m)
-    throw std::invalid_argument("robot-apr20: working area x in [" + format_real(c.x_min_m) +
-                                ", " + format_real(c.x_max_m) + "], y in [" +
-                                format_real(c.y_min_m) + ", " + format_real(c.y_max_m) +
-                                "] is empty; expected min <= max");
+    throw std::invalid_argument("robot-apr20: working area x in [" + format_real(c.x_min_m) + ", " +
+                                format_real(c.x_max_m) + "], y in [" + format_real(c.y_min_m) +
+                                ", " + format_real(c.y_max_m) + "] is empty; expected min <= max");
 
   const double g5 = c.m5_kg * c.gravity_m_per_s2, g6 = c.m6_kg * c.gravity_m_per_s2;
   const double g7 = c.m7_kg * c.gravity_m_per_s2, g8 = c.m8_kg * c.gravity_m_per_s2;
@@ -94,9 +99,9 @@ RobotApr20Model::RobotApr20Model(const RobotApr20Config& config) : config_(confi
   const double ky_link7 = g7 * c.d_m / b + g6 * c.q_m / c.l6_m;
 
   const auto n = static_cast<std::size_t>(c.grid_x) * static_cast<std::size_t>(c.grid_y);
-  for (auto* column : {&grid_.x, &grid_.y, &grid_.cos_phi1, &grid_.sin_phi1, &grid_.cos_v,
-                       &grid_.sin_v, &grid_.f0x, &grid_.f0y, &grid_.u5x, &grid_.u5y, &grid_.u7x,
-                       &grid_.u7y})
+  for (auto* column :
+       {&grid_.x, &grid_.y, &grid_.cos_phi1, &grid_.sin_phi1, &grid_.cos_v, &grid_.sin_v,
+        &grid_.f0x, &grid_.f0y, &grid_.u5x, &grid_.u5y, &grid_.u7x, &grid_.u7y})
     column->reserve(n);
   const auto step = [](double lo, double hi, int count, int i) {
     return count == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / (count - 1);
@@ -110,7 +115,7 @@ RobotApr20Model::RobotApr20Model(const RobotApr20Config& config) : config_(confi
         throw std::invalid_argument("robot-apr20: grid point " + position_text(x, y) +
                                     " is out of the arm's reach: |C| = " + format_real(reach) +
                                     " m; expected 0 < |C| <= 2a = " + format_real(2 * a) + " m");
-      const double phi2 = 2.0 * std::asin(reach / (2.0 * a));                // (12)
+      const double phi2 = 2.0 * std::asin(reach / (2.0 * a));                      // (12)
       const double phi1 = std::numbers::pi / 2 + phi2 / 2 - std::asin(y / reach);  // (13)
       const double sf2 = std::sin(phi2);
       if (std::abs(sf2) < 1e-12)
@@ -146,6 +151,9 @@ double RobotApr20Model::sum_force(std::span<const double> design, double* fx_out
   const double lx2 = kSpring2 ? design[7] : 0.0, ly2 = kSpring2 ? design[8] : 0.0;
   const double phi20 = kSpring2 ? design[9] : 0.0;
   const double e1 = c.e1_m, e2 = c.e2_m;
+  // Below these the spring's direction is undefined (b2 or a1 = 0 in the printed reading, a
+  // spring of zero length in both): the point is outside the model and fav is NaN.
+  const double tiny1 = kSingularRelative * e1, tiny2 = kSingularRelative * e2;
 
   const double l1t = std::hypot(lx1, ly1) + c.tm1_m;       // (15)
   const double l2t = std::hypot(e2 + ly2, lx2) + c.tm2_m;  // (16)
@@ -172,7 +180,8 @@ double RobotApr20Model::sum_force(std::span<const double> design, double* fx_out
     const double b1 = e1 * ca - lx1;
     const double b2 = ly1 - e1 * sa;
     const double r1 = std::sqrt(b1 * b1 + b2 * b2);
-    const double inv1 = kPrinted ? b2 / (std::abs(b2) * r1) : 1.0 / r1;
+    const double inv1 = kPrinted ? (std::abs(b2) > tiny1 ? b2 / (std::abs(b2) * r1) : kNaN)
+                                 : (r1 > tiny1 ? 1.0 / r1 : kNaN);
     const double m5p = -k1e1 * (slack1 + r1) * (ly1 * ca - lx1 * sa) * inv1;
     double fx = g.f0x[i] + g.u5x[i] * m5p;
     double fy = g.f0y[i] + g.u5y[i] * m5p;
@@ -186,7 +195,8 @@ double RobotApr20Model::sum_force(std::span<const double> design, double* fx_out
       const double a1 = e2 * cpsi + ly2;
       const double a2 = e2 * spsi + lx2;
       const double r2 = std::sqrt(a1 * a1 + a2 * a2);
-      const double inv2 = kPrinted ? a1 / (std::abs(a1) * r2) : 1.0 / r2;
+      const double inv2 = kPrinted ? (std::abs(a1) > tiny2 ? a1 / (std::abs(a1) * r2) : kNaN)
+                                   : (r2 > tiny2 ? 1.0 / r2 : kNaN);
       const double m7p = k2e2 * (slack2 + r2) * (ly2 * spsi - lx2 * cpsi) * inv2;
       fx += g.u7x[i] * m7p;
       fy += g.u7y[i] * m7p;
@@ -224,22 +234,22 @@ std::vector<GridForce> RobotApr20Model::force_field(std::span<const double> desi
   std::vector<double> fx(grid_.size()), fy(grid_.size());
   sum_force(design, fx.data(), fy.data());
   std::vector<GridForce> field(grid_.size());
-  for (std::size_t i = 0; i < grid_.size(); ++i) field[i] = {grid_.x[i], grid_.y[i], fx[i], fy[i]};
+  for (std::size_t i = 0; i < grid_.size(); ++i)
+    field[i] = {grid_.x[i], grid_.y[i], fx[i], fy[i]};
   return field;
 }
 
 Problem make_robot_apr20(int case_number, ParameterReader& p) {
   RobotApr20Config c = robot_apr20_case_config(case_number);
-  const int grid = static_cast<int>(
-      p.integer("grid", 19, "grid points per side of the working area (19: the paper's 1 cm)", 1,
-                2000));
+  const int grid = static_cast<int>(p.integer(
+      "grid", 19, "grid points per side of the working area (19: the paper's 1 cm)", 1, 2000));
   c.grid_x = static_cast<int>(p.integer("grid_x", grid, "grid points along x", 1, 2000));
   c.grid_y = static_cast<int>(p.integer("grid_y", grid, "grid points along y", 1, 2000));
-  c.arctan = p.choice("arctan", "printed", {"printed", "geometric"},
-                      "reading of beta1, beta2: the paper's arctan(b1/b2) or atan2(b1, b2)") ==
-                     "printed"
-                 ? ArctanReading::printed
-                 : ArctanReading::geometric;
+  c.arctan =
+      p.choice("arctan", "printed", {"printed", "geometric"},
+               "reading of beta1, beta2: the paper's arctan(b1/b2) or atan2(b1, b2)") == "printed"
+          ? ArctanReading::printed
+          : ArctanReading::geometric;
   const auto length = [&](const char* name, double& field, const char* what) {
     field = p.real(name, field, std::string(what) + " [m]");
   };
@@ -273,8 +283,8 @@ Problem make_robot_apr20(int case_number, ParameterReader& p) {
 
   Problem problem;
   problem.description = "APR 20 robot spring balancing, case " + std::to_string(case_number) +
-                        ": mean gripper force fav (14) over a " + std::to_string(c.grid_x) +
-                        " x " + std::to_string(c.grid_y) + " grid, " +
+                        ": mean gripper force fav (14) over a " + std::to_string(c.grid_x) + " x " +
+                        std::to_string(c.grid_y) + " grid, " +
                         (c.arctan == ArctanReading::printed ? "printed arctan (the paper's model)"
                                                             : "geometric atan2");
   problem.source =
@@ -285,11 +295,9 @@ Problem make_robot_apr20(int case_number, ParameterReader& p) {
   problem.lower = {0.0, 0.15, -0.08, 0.035, -0.3491};
   problem.upper = {4'000'000.0, 0.4, 0.08, 0.234, 0.3491};
   if (c.spring2) {
-    problem.variables.insert(problem.variables.end(), {{"k2", "N/m"},
-                                                       {"l02", "m"},
-                                                       {"lx2", "m"},
-                                                       {"ly2", "m"},
-                                                       {"phi20", "rad"}});
+    problem.variables.insert(
+        problem.variables.end(),
+        {{"k2", "N/m"}, {"l02", "m"}, {"lx2", "m"}, {"ly2", "m"}, {"phi20", "rad"}});
     problem.lower.insert(problem.lower.end(), {0.0, 0.1, -0.04, 0.024, 2.7925});
     problem.upper.insert(problem.upper.end(), {600'000.0, 0.45, 0.04, 0.18, 3.4906});
   }

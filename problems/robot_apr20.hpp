@@ -16,10 +16,16 @@
 // then a loop over the grid with no trigonometry. bench/robot_apr20_reference.cpp keeps a direct
 // transcription of the printed equations as the baseline it is checked and timed against.
 //
+// Against the paper: Table 2's designs give fav = 3.1488 N for case 1 (printed: 3.15 N) and
+// 46.094182 N for case 4 (printed: 46.09412 N, 1.4e-6 relative away). The last gap is not closed
+// by the rounding of Table 2's design values (worth about 1e-6 N here), single precision
+// arithmetic, pi to fewer digits, g = 9.80665 or other grids; it is left as it is.
+//
 // Domain. A grid point the arm cannot reach (|C| > 2a in (12)) or with sin(phi2) = 0 is refused
 // by the constructor with std::invalid_argument. A design that puts a spring's length to zero,
-// or (printed reading) makes b2 = 0 or a1 = 0 at a grid point, gives a NaN fav: the model is not
-// defined there, and the evaluator treats NaN as a failed point, never as a best.
+// or (printed reading) makes b2 = 0 or a1 = 0 at a grid point (within 1e-12 times the lever e,
+// since rounding never gives an exact zero), gives a NaN fav: the model is not defined there,
+// and the evaluator treats NaN as a failed point, never as a best.
 #pragma once
 
 #include <array>
