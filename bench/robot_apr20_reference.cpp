@@ -5,8 +5,8 @@
 
 namespace gfo::reference {
 
-GridForce robot_apr20_force(const RobotApr20Config& c, std::span<const double> design,
-                            double x, double y) {
+GridForce robot_apr20_force(const RobotApr20Config& c, std::span<const double> design, double x,
+                            double y) {
   const double pi = std::numbers::pi;
   const double k1 = design[0], l01 = design[1], lx1 = design[2], ly1 = design[3];
   const double phi10 = design[4];
@@ -19,7 +19,7 @@ GridForce robot_apr20_force(const RobotApr20Config& c, std::span<const double> d
   const double G7 = c.m7_kg * c.gravity_m_per_s2, G8 = c.m8_kg * c.gravity_m_per_s2;
   const bool printed = c.arctan == ArctanReading::printed;
 
-  const double phi2 = 2 * std::asin(std::sqrt(x * x + y * y) / (2 * a));          // (12)
+  const double phi2 = 2 * std::asin(std::sqrt(x * x + y * y) / (2 * a));            // (12)
   const double phi1 = pi / 2 + phi2 / 2 - std::asin(y / std::sqrt(x * x + y * y));  // (13)
 
   const double l1T = std::sqrt(lx1 * lx1 + ly1 * ly1) + c.tm1_m;                // (15)
@@ -41,8 +41,8 @@ GridForce robot_apr20_force(const RobotApr20Config& c, std::span<const double> d
   const double sv = std::sin(phi1 - phi2), cf1 = std::cos(phi1);
 
   const double Fx = cf1 * cv *
-                    (G5 * p / a + G6 + M5P / (cf1 * a) + l5 * G7 / a - G6 * q / l6 -
-                     G8 * cc / l8 - G7 * d / b + M7P / (cv * b) + l5 * G8 * cc / (a * l8)) /
+                    (G5 * p / a + G6 + M5P / (cf1 * a) + l5 * G7 / a - G6 * q / l6 - G8 * cc / l8 -
+                     G7 * d / b + M7P / (cv * b) + l5 * G8 * cc / (a * l8)) /
                     sf2;  // (10)
   const double Fy = cf1 * sv *
                         (-l5 * cc * G8 / (a * l8) + G8 * cc / l8 - l5 * G7 / a - G5 * p / a -

@@ -100,8 +100,8 @@ bool ParameterReader::boolean(const std::string& name, bool default_value,
 std::string ParameterReader::choice(const std::string& name, const std::string& default_value,
                                     const std::vector<std::string>& allowed,
                                     const std::string& description) {
-  const std::string* text = take(name, default_value, description + " (" +
-                                                          join_alternatives(allowed) + ")");
+  const std::string* text =
+      take(name, default_value, description + " (" + join_alternatives(allowed) + ")");
   if (text == nullptr) return default_value;
   for (const auto& option : allowed) {
     if (*text == option) {
@@ -114,7 +114,8 @@ std::string ParameterReader::choice(const std::string& name, const std::string& 
 
 void ParameterReader::finish() const {
   std::vector<std::string> known;
-  for (const auto& doc : docs_) known.push_back(doc.name);
+  for (const auto& doc : docs_)
+    known.push_back(doc.name);
   for (const auto& [key, value] : given_) {
     if (resolved_.count(key) == 0) {
       std::string message = owner_ + ": unknown parameter '" + key + "'";

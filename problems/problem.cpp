@@ -36,7 +36,8 @@ void validate(const Problem& problem) {
 std::vector<Variable> plain_variables(std::size_t dimension) {
   std::vector<Variable> variables;
   variables.reserve(dimension);
-  for (std::size_t i = 0; i < dimension; ++i) variables.push_back({"x" + std::to_string(i + 1), ""});
+  for (std::size_t i = 0; i < dimension; ++i)
+    variables.push_back({"x" + std::to_string(i + 1), ""});
   return variables;
 }
 

@@ -30,15 +30,14 @@ struct Variable {
 // The best value known for a problem and, where known, a point that reaches it.
 struct BestKnown {
   double value = 0.0;
-  std::vector<double> x;   // empty when no minimiser is known (or it is not unique)
-  std::string how_found;   // literature reference or how gfobench established it
+  std::vector<double> x;  // empty when no minimiser is known (or it is not unique)
+  std::string how_found;  // literature reference or how gfobench established it
 };
 
 struct Problem {
   using Objective = std::function<double(std::span<const double> x)>;
   using Constraints = std::function<void(std::span<const double> x, std::span<double> g)>;
-  using ObjectiveBatch =
-      std::function<void(std::span<const double> xs, std::span<double> values)>;
+  using ObjectiveBatch = std::function<void(std::span<const double> xs, std::span<double> values)>;
 
   std::string id;           // registry id, e.g. "rastrigin-10"
   std::string description;  // one line

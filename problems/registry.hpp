@@ -17,7 +17,7 @@
 namespace gfo {
 
 struct ProblemFamily {
-  std::string name;     // "branin", or "rastrigin" for ids "rastrigin-N"
+  std::string name;  // "branin", or "rastrigin" for ids "rastrigin-N"
   bool scalable = false;
   std::vector<std::size_t> listed_dimensions;  // scalable: the dimensions `list problems` shows
   std::size_t min_dimension = 1;               // scalable: smallest dimension accepted

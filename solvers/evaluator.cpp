@@ -14,20 +14,21 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 Evaluator::Evaluator(const Problem& problem, const StopRules& rules)
     : problem_(problem), rules_(rules), start_(Clock::now()), g_scratch_(problem.num_constraints) {
-  if (!problem_.objective) throw std::invalid_argument("problem '" + problem_.id + "' has no objective");
+  if (!problem_.objective)
+    throw std::invalid_argument("problem '" + problem_.id + "' has no objective");
 }
 
 void check_point(const Problem& problem, std::span<const double> x) {
   if (x.size() != problem.dimension())
-    throw std::invalid_argument("point of size " + std::to_string(x.size()) + " given to problem '" +
-                                problem.id + "'; expected " + std::to_string(problem.dimension()));
+    throw std::invalid_argument("point of size " + std::to_string(x.size()) +
+                                " given to problem '" + problem.id + "'; expected " +
+                                std::to_string(problem.dimension()));
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!(x[i] >= problem.lower[i] && x[i] <= problem.upper[i]))
-      throw std::invalid_argument("coordinate " + std::to_string(i + 1) + " = " +
-                                  format_real(x[i]) + " is outside the box [" +
-                                  format_real(problem.lower[i]) + ", " +
-                                  format_real(problem.upper[i]) + "] of problem '" +
-                                  problem.id + "'");
+      throw std::invalid_argument(
+          "coordinate " + std::to_string(i + 1) + " = " + format_real(x[i]) +
+          " is outside the box [" + format_real(problem.lower[i]) + ", " +
+          format_real(problem.upper[i]) + "] of problem '" + problem.id + "'");
   }
 }
 
@@ -40,9 +41,11 @@ void Evaluator::check_budget() {
 
 double Evaluator::record(std::span<const double> x, double f, std::span<const double> g) {
   ++evaluations_;
-  if (recorded_points_.size() < rules_.record_points) recorded_points_.emplace_back(x.begin(), x.end());
+  if (recorded_points_.size() < rules_.record_points)
+    recorded_points_.emplace_back(x.begin(), x.end());
   double violation = 0.0;
-  for (const double gi : g) violation += gi > 0.0 ? gi : (std::isnan(gi) ? kInfinity : 0.0);
+  for (const double gi : g)
+    violation += gi > 0.0 ? gi : (std::isnan(gi) ? kInfinity : 0.0);
   if (!std::isfinite(f)) return kInfinity;
   if (violation == 0.0 && f < best_f_) {
     best_f_ = f;
@@ -86,7 +89,8 @@ void Evaluator::evaluate_batch(std::span<const double> xs, std::span<double> val
                                 problem_.id + "'; expected " + std::to_string(values.size() * n));
   check_budget();
   const std::size_t count = std::min<std::uint64_t>(values.size(), remaining());
-  for (std::size_t i = 0; i < count; ++i) check_point(problem_, xs.subspan(i * n, n));
+  for (std::size_t i = 0; i < count; ++i)
+    check_point(problem_, xs.subspan(i * n, n));
 
   const auto points = xs.first(count * n);
   const auto out = values.first(count);
@@ -97,7 +101,8 @@ void Evaluator::evaluate_batch(std::span<const double> xs, std::span<double> val
     if (problem_.objective_batch) {
       problem_.objective_batch(points, out);
     } else {
-      for (std::size_t i = 0; i < count; ++i) out[i] = problem_.objective(points.subspan(i * n, n));
+      for (std::size_t i = 0; i < count; ++i)
+        out[i] = problem_.objective(points.subspan(i * n, n));
     }
     for (std::size_t i = 0; i < count && m > 0; ++i)
       problem_.constraints(points.subspan(i * n, n), std::span<double>(g).subspan(i * m, m));
@@ -109,7 +114,8 @@ void Evaluator::evaluate_batch(std::span<const double> xs, std::span<double> val
 
   for (std::size_t i = 0; i < count; ++i)
     out[i] = record(points.subspan(i * n, n), out[i], std::span<const double>(g).subspan(i * m, m));
-  for (std::size_t i = count; i < values.size(); ++i) values[i] = kInfinity;
+  for (std::size_t i = count; i < values.size(); ++i)
+    values[i] = kInfinity;
   if (count < values.size()) stop_reason_ = StopReason::budget_exhausted;
   check_after_evaluation();
 }

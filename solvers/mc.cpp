@@ -31,7 +31,8 @@ std::string MonteCarlo::minimize(Evaluator& evaluator, std::uint64_t seed) const
   for (;;) {  // ends when the evaluator's budget, target or time limit stops it
     const std::size_t count = std::min<std::uint64_t>(batch, evaluator.remaining());
     for (std::size_t i = 0; i < count; ++i)
-      for (std::size_t j = 0; j < n; ++j) points[i * n + j] = rng.uniform(lower[j], upper[j]);
+      for (std::size_t j = 0; j < n; ++j)
+        points[i * n + j] = rng.uniform(lower[j], upper[j]);
     evaluator.evaluate_batch(std::span(points).first(count * n), std::span(values).first(count));
   }
 }

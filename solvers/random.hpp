@@ -26,7 +26,8 @@ class Rng {
   using result_type = std::uint64_t;
 
   explicit Rng(std::uint64_t seed) {
-    for (auto& word : state_) word = splitmix64(seed);
+    for (auto& word : state_)
+      word = splitmix64(seed);
   }
 
   static constexpr result_type min() { return 0; }

@@ -18,7 +18,8 @@ double number_or_infinity(const nlohmann::json& value) {
 
 nlohmann::json to_json(const RunResult& r) {
   nlohmann::json trace = nlohmann::json::array();
-  for (const auto& point : r.trace) trace.push_back({point.evaluation, point.best_f});
+  for (const auto& point : r.trace)
+    trace.push_back({point.evaluation, point.best_f});
   nlohmann::json json = {
       {"problem", r.problem},
       {"solver", r.solver},

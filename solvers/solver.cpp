@@ -105,14 +105,15 @@ RunResult solve(const Problem& problem, const Solver& solver, const RunOptions& 
 
 std::string brief_report(const RunResult& result) {
   char line[512];
-  std::snprintf(line, sizeof line, "%s on %s: best %.10g after %llu of %llu evaluations (%s%s%s), %.3g s",
-                result.solver.c_str(), result.problem.c_str(), result.best_f,
-                static_cast<unsigned long long>(result.evaluations),
-                static_cast<unsigned long long>(result.budget),
-                std::string(to_string(result.termination)).c_str(),
-                result.message.empty() || result.message == to_string(result.termination) ? "" : ": ",
-                result.message == to_string(result.termination) ? "" : result.message.c_str(),
-                result.wall_seconds);
+  std::snprintf(
+      line, sizeof line, "%s on %s: best %.10g after %llu of %llu evaluations (%s%s%s), %.3g s",
+      result.solver.c_str(), result.problem.c_str(), result.best_f,
+      static_cast<unsigned long long>(result.evaluations),
+      static_cast<unsigned long long>(result.budget),
+      std::string(to_string(result.termination)).c_str(),
+      result.message.empty() || result.message == to_string(result.termination) ? "" : ": ",
+      result.message == to_string(result.termination) ? "" : result.message.c_str(),
+      result.wall_seconds);
   return line;
 }
 

@@ -54,7 +54,8 @@ void describe(const std::string& id) {
     std::cout << "\nparameters (append as " << id.substr(0, id.find(':'))
               << ":name=value,name=value):\n";
     Table parameters({"name", "default", "meaning"});
-    for (const auto& doc : docs) parameters.add({doc.name, doc.default_value, doc.description});
+    for (const auto& doc : docs)
+      parameters.add({doc.name, doc.default_value, doc.description});
     parameters.print(std::cout);
   }
 }

@@ -25,7 +25,8 @@ struct SolveArguments {
 
 void list_solvers() {
   Table table({"id", "family", "description"});
-  for (const auto& info : solver_infos()) table.add({info.id, info.family, info.summary});
+  for (const auto& info : solver_infos())
+    table.add({info.id, info.family, info.summary});
   table.print(std::cout);
   std::cout << "\nOptions of a solver: 'gfobench list options SOLVER'; set them with --set "
                "name=value.\n";
@@ -33,7 +34,8 @@ void list_solvers() {
 
 void list_options(const std::string& id) {
   Table table({"option", "default", "meaning"});
-  for (const auto& doc : solver_option_docs(id)) table.add({doc.name, doc.default_value, doc.description});
+  for (const auto& doc : solver_option_docs(id))
+    table.add({doc.name, doc.default_value, doc.description});
   table.print(std::cout);
 }
 
@@ -72,7 +74,8 @@ void run_solve(const SolveArguments& arguments) {
 }  // namespace
 
 void add_solver_commands(CLI::App& app, CLI::App& list) {
-  list.add_subcommand("solvers", "list the solvers: id, family, description")->callback(list_solvers);
+  list.add_subcommand("solvers", "list the solvers: id, family, description")
+      ->callback(list_solvers);
   auto* options_command = list.add_subcommand("options", "list the options of one solver");
   auto options_id = std::make_shared<std::string>();
   options_command->add_option("solver", *options_id, "solver id")->required();

@@ -10,7 +10,8 @@ void Table::print(std::ostream& out) const {
   std::vector<std::size_t> widths;
   for (const auto& row : rows_) {
     if (widths.size() < row.size()) widths.resize(row.size(), 0);
-    for (std::size_t i = 0; i < row.size(); ++i) widths[i] = std::max(widths[i], row[i].size());
+    for (std::size_t i = 0; i < row.size(); ++i)
+      widths[i] = std::max(widths[i], row[i].size());
   }
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     std::string line;
@@ -21,7 +22,8 @@ void Table::print(std::ostream& out) const {
     out << line << '\n';
     if (r == 0) {
       std::size_t total = 0;
-      for (std::size_t w : widths) total += w + 2;
+      for (std::size_t w : widths)
+        total += w + 2;
       out << std::string(total > 2 ? total - 2 : 0, '-') << '\n';
     }
   }
