@@ -5,3 +5,4 @@ target_link_libraries(gfo_reference PUBLIC gfo::problems)
 
 add_subdirectory(campaign)
 add_subdirectory(cli)
+add_subdirectory(report)
