@@ -3,6 +3,7 @@
 #include <charconv>
 #include <stdexcept>
 
+#include "problems/classic/classic.hpp"
 #include "problems/robot_apr20.hpp"
 #include "problems/suggest.hpp"
 
@@ -11,8 +12,9 @@ namespace gfo {
 namespace {
 
 ProblemFamily fixed(std::string name, Problem (*make)(ParameterReader&)) {
-  return {std::move(name), false, {}, 1,
-          [make](std::size_t, ParameterReader& parameters) { return make(parameters); }};
+  return {std::move(name), false, {}, 1, [make](std::size_t, ParameterReader& parameters) {
+            return make(parameters);
+          }};
 }
 
 ProblemFamily scalable(std::string name, std::vector<std::size_t> listed, std::size_t min_dimension,
@@ -22,6 +24,24 @@ ProblemFamily scalable(std::string name, std::vector<std::size_t> listed, std::s
 
 std::vector<ProblemFamily> build_families() {
   return {
+      scalable("sphere", {2, 10}, 1, make_sphere),
+      scalable("rosenbrock", {2, 10}, 2, make_rosenbrock),
+      scalable("rastrigin", {2, 10}, 1, make_rastrigin),
+      scalable("ackley", {2, 10}, 1, make_ackley),
+      scalable("griewank", {2, 10}, 1, make_griewank),
+      scalable("schwefel", {2, 10}, 1, make_schwefel),
+      scalable("levy", {2, 10}, 1, make_levy),
+      scalable("styblinski-tang", {2, 10}, 1, make_styblinski_tang),
+      scalable("michalewicz", {2, 5, 10}, 1, make_michalewicz),
+      fixed("branin", make_branin),
+      fixed("goldstein-price", make_goldstein_price),
+      fixed("six-hump-camel", make_six_hump_camel),
+      fixed("hartmann-3", make_hartmann_3),
+      fixed("hartmann-6", make_hartmann_6),
+      fixed("shekel-5", make_shekel_5),
+      fixed("shekel-7", make_shekel_7),
+      fixed("shekel-10", make_shekel_10),
+      fixed("tension-compression-spring", make_tension_compression_spring),
       fixed("robot-apr20-case1", [](ParameterReader& p) { return make_robot_apr20(1, p); }),
       fixed("robot-apr20-case2", [](ParameterReader& p) { return make_robot_apr20(2, p); }),
       fixed("robot-apr20-case3", [](ParameterReader& p) { return make_robot_apr20(3, p); }),
@@ -48,7 +68,8 @@ ParsedId parse_id(std::string_view id) {
   ParsedId parsed;
   const auto colon = id.find(':');
   const std::string_view base = id.substr(0, colon);
-  if (colon != std::string_view::npos) parsed.parameters = parse_parameter_list(id.substr(colon + 1));
+  if (colon != std::string_view::npos)
+    parsed.parameters = parse_parameter_list(id.substr(colon + 1));
   for (const auto& family : problem_families()) {
     if (!family.scalable && family.name == base) {
       parsed.family = &family;
@@ -66,10 +87,10 @@ ParsedId parse_id(std::string_view id) {
           std::from_chars(digits.data(), digits.data() + digits.size(), dimension);
       if (error != std::errc() || end != digits.data() + digits.size() || digits.empty() ||
           dimension < family.min_dimension)
-        throw std::invalid_argument("problem '" + std::string(base) + "': dimension '" +
-                                    std::string(digits) + "' is not valid; expected a whole number >= " +
-                                    std::to_string(family.min_dimension) + ", as in " +
-                                    family.name + "-10");
+        throw std::invalid_argument(
+            "problem '" + std::string(base) + "': dimension '" + std::string(digits) +
+            "' is not valid; expected a whole number >= " + std::to_string(family.min_dimension) +
+            ", as in " + family.name + "-10");
       parsed.family = &family;
       parsed.dimension = dimension;
       return parsed;
@@ -77,8 +98,9 @@ ParsedId parse_id(std::string_view id) {
   }
   for (const auto& family : problem_families()) {
     if (family.scalable && family.name == base)
-      throw std::invalid_argument("problem '" + family.name + "' is scalable: give its dimension, as in " +
-                                  family.name + "-10");
+      throw std::invalid_argument("problem '" + family.name +
+                                  "' is scalable: give its dimension, as in " + family.name +
+                                  "-10");
   }
   unknown_id(base);
 }
@@ -96,7 +118,8 @@ Problem make_problem(std::string_view id) {
   ParameterReader reader(parsed.parameters, "problem '" + base + "'");
   Problem problem = parsed.family->make(parsed.dimension, reader);
   reader.finish();
-  problem.id = parsed.parameters.empty() ? base : base + ":" + format_parameter_list(parsed.parameters);
+  problem.id =
+      parsed.parameters.empty() ? base : base + ":" + format_parameter_list(parsed.parameters);
   validate(problem);
   return problem;
 }
