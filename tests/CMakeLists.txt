@@ -8,3 +8,5 @@ function(gfo_test name)
 endfunction()
 
 # One line per test file; tests/ mirrors the source tree by name.
+gfo_test(test_report_mann_whitney bench/report/mann_whitney_test.cpp)
+target_link_libraries(test_report_mann_whitney PRIVATE gfo::report)
