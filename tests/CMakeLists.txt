@@ -10,3 +10,4 @@ endfunction()
 # One line per test file; tests/ mirrors the source tree by name.
 gfo_test(test_report_mann_whitney bench/report/mann_whitney_test.cpp)
 target_link_libraries(test_report_mann_whitney PRIVATE gfo::report)
+gfo_test(test_classic problems/classic_test.cpp)
