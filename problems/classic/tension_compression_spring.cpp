@@ -31,13 +31,16 @@ Problem make_tension_compression_spring(ParameterReader&) {
   problem.variables = {{"d", "in"}, {"D", "in"}, {"N", "coils"}};
   problem.lower = {0.05, 0.25, 2.0};
   problem.upper = {2.0, 1.3, 15.0};
-  // g1 and g2 are active at the optimum; the design is printed to the digits that keep both
-  // within 1e-8 of zero.
-  problem.best_known =
-      BestKnown{0.012665233,
-                {0.051689061, 0.356717741, 11.28896566},
-                "0.012665233 (Kumar et al. 2020, CEC 2020 real-world suite RC17: 0.01266523278) at "
-                "d = 0.051689061, D = 0.356717741, N = 11.28896566, where g1 = g2 = 0"};
+  // g1 and g2 are active at the optimum. The design usually printed, (0.051689061, 0.356717741,
+  // 11.28896566), violates g2 by 7e-9; the optimum (a 40-digit solve of g1 = g2 = 0 and
+  // stationarity: 0.05168906108, 0.35671773980, 11.28896575161) is written here to the digits
+  // that keep every g_i <= 0 exactly, so the evaluator counts it as feasible.
+  problem.best_known = BestKnown{
+      0.012665233,
+      {0.0516890611, 0.35671774, 11.2889657516},
+      "0.012665233 (Kumar et al. 2020, CEC 2020 real-world suite RC17: 0.01266523278), usually "
+      "printed at d = 0.051689061, D = 0.356717741, N = 11.28896566; x is that optimum rounded "
+      "to stay feasible"};
   problem.objective = [](std::span<const double> x) {
     const double d = x[0], coil = x[1], n = x[2];
     return (n + 2.0) * coil * d * d;

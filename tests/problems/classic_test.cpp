@@ -227,8 +227,10 @@ TEST(Classic, SpringPublishedDesignIsFeasibleAndOptimal) {
   EXPECT_NEAR(g[0], 0.0, 1e-7);  // deflection and stress are the active limits
   EXPECT_NEAR(g[1], 0.0, 1e-7);
   ASSERT_FALSE(spring.best_known->x.empty());
+  // The stored design is feasible without tolerance, so the evaluator keeps it as a best.
   for (double gi : constraints_at(spring, spring.best_known->x))
-    EXPECT_LE(gi, 1e-7);
+    EXPECT_LE(gi, 0.0);
+  EXPECT_NEAR(value_at(spring, spring.best_known->x), 0.012665233, 5e-10);
 }
 
 TEST(Classic, SpringSpotValuesAndInfeasiblePoints) {
