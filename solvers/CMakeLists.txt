@@ -1,6 +1,7 @@
 add_library(gfo_solvers
   evaluator.cpp
   mc.cpp
+  nlopt_solver.cpp
   random.cpp
   registry.cpp
   result_json.cpp

@@ -4,6 +4,7 @@
 
 #include "problems/suggest.hpp"
 #include "solvers/mc.hpp"
+#include "solvers/nlopt_solver.hpp"
 
 namespace gfo {
 
@@ -33,6 +34,11 @@ const SolverInfo& find(std::string_view id) {
 const std::vector<SolverInfo>& solver_infos() {
   static const std::vector<SolverInfo> infos = {
       {"mc", "monte-carlo", "pure Monte Carlo: uniform samples in the box", make<MonteCarlo>},
+      {"nlopt-crs2", "nlopt", "GN_CRS2_LM: controlled random search", make<NloptCrs2>},
+      {"nlopt-isres", "nlopt", "GN_ISRES: ranking ES, constrained", make<NloptIsres>},
+      {"nlopt-direct", "nlopt", "GN_DIRECT: dividing rectangles", make<NloptDirect>},
+      {"nlopt-direct-l", "nlopt", "GN_DIRECT_L: locally biased DIRECT", make<NloptDirectL>},
+      {"nlopt-esch", "nlopt", "GN_ESCH: evolution strategy", make<NloptEsch>},
   };
   return infos;
 }

@@ -1,0 +1,241 @@
+#include "solvers/nlopt_solver.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <nlopt.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "solvers/random.hpp"
+
+namespace gfo {
+
+namespace {
+
+// What a callback returns once the run is being stopped: NLopt discards it after force_stop.
+constexpr double kHarmless = HUGE_VAL;
+
+nlopt::algorithm algorithm_of(NloptMethod method) {
+  switch (method) {
+    case NloptMethod::crs2:
+      return nlopt::GN_CRS2_LM;
+    case NloptMethod::isres:
+      return nlopt::GN_ISRES;
+    case NloptMethod::direct:
+      return nlopt::GN_DIRECT;
+    case NloptMethod::direct_l:
+      return nlopt::GN_DIRECT_L;
+    case NloptMethod::esch:
+      return nlopt::GN_ESCH;
+  }
+  throw std::logic_error("unknown NloptMethod");
+}
+
+std::string result_name(nlopt::result result) {
+  const char* name = nlopt_result_to_string(static_cast<nlopt_result>(result));
+  return name ? name : "result " + std::to_string(static_cast<int>(result));
+}
+
+// State shared by the callbacks of one optimize() call; lives on minimize()'s stack.
+struct Run {
+  Evaluator& evaluator;
+  nlopt::opt& opt;
+  bool with_constraints;  // ISRES on a constrained problem: raw f, g through the mconstraint
+  std::exception_ptr error;
+  std::vector<double> point;  // the point NLopt passed, clamped to the box
+
+  // The last point evaluated with its constraints; each half is handed out once, so a point
+  // NLopt asks for again (and counts again) is charged again.
+  std::vector<double> cached_x, cached_g;
+  double cached_f = 0.0;
+  bool cached_f_unread = false;
+  bool cached_g_unread = false;
+
+  Run(Evaluator& evaluator_, nlopt::opt& opt_, bool with_constraints_)
+      : evaluator(evaluator_),
+        opt(opt_),
+        with_constraints(with_constraints_),
+        point(evaluator_.dimension()),
+        cached_x(evaluator_.dimension()),
+        cached_g(evaluator_.problem().num_constraints) {}
+
+  void clamp(const double* x) {
+    const auto lower = evaluator.lower();
+    const auto upper = evaluator.upper();
+    // A NaN stays NaN, so that the Evaluator refuses it as the solver bug it would be.
+    for (std::size_t i = 0; i < point.size(); ++i)
+      point[i] = std::clamp(x[i], lower[i], upper[i]);
+  }
+
+  // Evaluates point with its constraints unless the cache holds it with the wanted half unread.
+  void evaluate_with_constraints(bool for_objective) {
+    bool& unread = for_objective ? cached_f_unread : cached_g_unread;
+    if (unread && std::equal(point.begin(), point.end(), cached_x.begin())) {
+      unread = false;
+      return;
+    }
+    cached_f_unread = cached_g_unread = false;
+    cached_x = point;
+    cached_f = evaluator.evaluate_with_constraints(point, cached_g);
+    cached_f_unread = !for_objective;
+    cached_g_unread = for_objective;
+  }
+
+  void stop_with_current_exception() {
+    error = std::current_exception();
+    opt.force_stop();
+  }
+};
+
+double objective(unsigned /*n*/, const double* x, double* /*gradient*/, void* data) {
+  Run& run = *static_cast<Run*>(data);
+  if (run.error) return kHarmless;  // stopping: evaluate nothing more
+  try {
+    run.clamp(x);
+    if (!run.with_constraints) return run.evaluator(run.point);
+    run.evaluate_with_constraints(true);
+    return run.cached_f;
+  } catch (...) {  // StopRequested or the problem's exception: carried across optimize()
+    run.stop_with_current_exception();
+    return kHarmless;
+  }
+}
+
+void constraints(unsigned m, double* g, unsigned /*n*/, const double* x, double* /*gradient*/,
+                 void* data) {
+  Run& run = *static_cast<Run*>(data);
+  std::fill(g, g + m, kHarmless);
+  if (run.error) return;
+  try {
+    run.clamp(x);
+    run.evaluate_with_constraints(false);
+    std::copy(run.cached_g.begin(), run.cached_g.end(), g);
+  } catch (...) {
+    run.stop_with_current_exception();
+  }
+}
+
+}  // namespace
+
+std::string_view nlopt_solver_id(NloptMethod method) {
+  switch (method) {
+    case NloptMethod::crs2:
+      return "nlopt-crs2";
+    case NloptMethod::isres:
+      return "nlopt-isres";
+    case NloptMethod::direct:
+      return "nlopt-direct";
+    case NloptMethod::direct_l:
+      return "nlopt-direct-l";
+    case NloptMethod::esch:
+      return "nlopt-esch";
+  }
+  return "nlopt-unknown";
+}
+
+void NloptOptions::read(ParameterReader& reader) {
+  if (has_population())
+    population = reader.integer("population", population,
+                                "population size; 0 = NLopt's default (CRS2: 10(n+1), ISRES: "
+                                "20(n+1), ESCH: 40 parents and 60 offspring)",
+                                0, kMaxPopulation);
+  xtol_rel = reader.real("xtol_rel", xtol_rel,
+                         "stop when a step changes x by less than this fraction; 0 = off", 0.0);
+  ftol_rel = reader.real("ftol_rel", ftol_rel,
+                         "stop when a step changes f by less than this fraction; 0 = off", 0.0);
+}
+
+void NloptOptions::validate() const {
+  const std::string id(nlopt_solver_id(method));
+  if (population < 0 || population > kMaxPopulation)
+    throw std::invalid_argument(id + ": population is " + std::to_string(population) +
+                                "; expected 0 (NLopt's default) up to " +
+                                std::to_string(kMaxPopulation));
+  if (!has_population() && population != 0)
+    throw std::invalid_argument(id + ": population is " + std::to_string(population) +
+                                "; DIRECT has no population, expected 0");
+  if (!(xtol_rel >= 0.0 && std::isfinite(xtol_rel)))
+    throw std::invalid_argument(id + ": xtol_rel is " + format_real(xtol_rel) +
+                                "; expected a finite value >= 0 (0 = off)");
+  if (!(ftol_rel >= 0.0 && std::isfinite(ftol_rel)))
+    throw std::invalid_argument(id + ": ftol_rel is " + format_real(ftol_rel) +
+                                "; expected a finite value >= 0 (0 = off)");
+}
+
+NloptSolver::NloptSolver(const NloptOptions& options)
+    : Solver(std::string(nlopt_solver_id(options.method)), options_map(options)),
+      options_(options) {
+  options_.validate();
+}
+
+std::string NloptSolver::minimize(Evaluator& evaluator, std::uint64_t seed) const {
+  const std::string id(nlopt_solver_id(options_.method));
+  const Problem& problem = evaluator.problem();
+  const std::size_t n = evaluator.dimension();
+  const bool with_constraints = options_.method == NloptMethod::isres && problem.is_constrained();
+
+  nlopt::opt opt(algorithm_of(options_.method), static_cast<unsigned>(n));
+  Run run(evaluator, opt, with_constraints);
+
+  std::vector<double> x(n);
+  Rng rng(seed);
+  for (std::size_t i = 0; i < n; ++i)
+    x[i] = rng.uniform(problem.lower[i], problem.upper[i]);
+
+  try {
+    opt.set_lower_bounds(problem.lower);
+    opt.set_upper_bounds(problem.upper);
+    opt.set_min_objective(objective, &run);
+    if (with_constraints) {
+      const std::vector<double> tolerances(problem.num_constraints, 0.0);
+      opt.add_inequality_mconstraint(constraints, &run, tolerances);
+    }
+    // The budget above INT_MAX cannot be told to NLopt; the Evaluator's cap then decides alone.
+    opt.set_maxeval(evaluator.remaining() <= static_cast<std::uint64_t>(INT_MAX)
+                        ? static_cast<int>(evaluator.remaining())
+                        : 0);
+    // stopval only where NLopt sees the objective itself: on a penalised value it could stop at
+    // an infeasible point that the Evaluator rightly does not count as reaching the target.
+    if (evaluator.rules().target && (with_constraints || !problem.is_constrained()))
+      opt.set_stopval(*evaluator.rules().target);
+    if (evaluator.rules().max_wall_seconds) opt.set_maxtime(*evaluator.rules().max_wall_seconds);
+    if (options_.has_population()) opt.set_population(static_cast<unsigned>(options_.population));
+    opt.set_xtol_rel(options_.xtol_rel);
+    opt.set_ftol_rel(options_.ftol_rel);
+  } catch (const std::exception& error) {
+    throw std::runtime_error(id + ": NLopt refused the settings: " + error.what());
+  }
+
+  double best_f = 0.0;
+  nlopt::result result = nlopt::FAILURE;
+  // NLopt's engine is thread-local and keeps 32 bits of the seed: fold rather than truncate.
+  nlopt::srand(static_cast<unsigned long>((seed ^ (seed >> 32)) & 0xffffffffULL));
+  try {
+    result = opt.optimize(x, best_f);
+  } catch (const nlopt::roundoff_limited&) {
+    if (run.error) std::rethrow_exception(run.error);
+    throw std::runtime_error(id + ": NLopt stopped on roundoff errors (ROUNDOFF_LIMITED) after " +
+                             std::to_string(evaluator.evaluations()) + " evaluations");
+  } catch (const nlopt::forced_stop&) {
+    if (run.error) std::rethrow_exception(run.error);
+    throw std::runtime_error(id + ": NLopt was stopped (FORCED_STOP) without a recorded cause");
+  } catch (const std::invalid_argument& error) {
+    if (run.error) std::rethrow_exception(run.error);
+    throw std::runtime_error(id + ": NLopt refused its arguments (INVALID_ARGS): " + error.what());
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& error) {
+    if (run.error) std::rethrow_exception(run.error);
+    throw std::runtime_error(id + ": NLopt failed (FAILURE): " + error.what());
+  }
+  if (run.error) std::rethrow_exception(run.error);  // an algorithm that missed force_stop
+  // NLopt's maxtime is the Evaluator's time limit, which the run's termination must show.
+  if (result == nlopt::MAXTIME_REACHED) throw StopRequested{StopReason::time_limit};
+  return "NLopt: " + result_name(result);
+}
+
+}  // namespace gfo
