@@ -12,3 +12,9 @@ gfo_test(test_report_mann_whitney bench/report/mann_whitney_test.cpp)
 target_link_libraries(test_report_mann_whitney PRIVATE gfo::report)
 gfo_test(test_classic problems/classic_test.cpp)
 gfo_test(test_nlopt solvers/nlopt_solver_test.cpp)
+# Smoke runs of the benchmark programs (bench/benchmarks), every benchmark once, so they cannot
+# rot; Google Benchmark 1.7 takes the minimum time as plain seconds ("0.001s" came with 1.8).
+if(TARGET problem_benchmark)
+  add_test(NAME problem_benchmark_smoke COMMAND problem_benchmark --benchmark_min_time=0.001)
+  add_test(NAME solver_benchmark_smoke COMMAND solver_benchmark --benchmark_min_time=0.001)
+endif()

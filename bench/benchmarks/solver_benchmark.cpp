@@ -1,0 +1,72 @@
+// Overhead per evaluation of every registered solver: what a solver and the Evaluator cost on
+// top of the objective.
+//
+// Run:
+//   build/bench/benchmarks/solver_benchmark                         # every solver
+//   build/bench/benchmarks/solver_benchmark --benchmark_filter=/mc/  # one solver
+//
+// One benchmark per entry of gfo::solver_infos(), registered at run time (solvers added to the
+// registry appear without a change here), named overhead/<solver>/sphere-10. Each iteration is
+// one full gfo::solve of the solver with its default options on sphere-10 at a budget of
+// 100000 evaluations, seed 1. Counters, averaged over the iterations:
+//   ns_per_evaluation           RunResult::wall_seconds / evaluations
+//   objective_ns_per_evaluation RunResult::objective_seconds / evaluations
+//   overhead_ns_per_evaluation  the difference: the solver, the Evaluator's bookkeeping and
+//                               its timing of the objective
+//   evaluations                 per run (below the budget when a solver stops by itself)
+// A run that fails skips the benchmark with the run's message.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+
+#include "problems/registry.hpp"
+#include "solvers/registry.hpp"
+
+namespace {
+
+constexpr std::uint64_t kBudget = 100000;
+constexpr const char* kProblemId = "sphere-10";
+
+void solver_overhead(benchmark::State& state, std::shared_ptr<const gfo::Problem> problem,
+                     std::string solver_id) {
+  const auto solver = gfo::make_solver(solver_id);
+  gfo::RunOptions options;
+  options.budget = kBudget;
+  options.seed = 1;
+  double wall_seconds = 0.0, objective_seconds = 0.0, evaluations = 0.0;
+  for (auto _ : state) {
+    const gfo::RunResult result = gfo::solve(*problem, *solver, options);
+    if (result.termination == gfo::Termination::failed) {
+      state.SkipWithError((solver_id + " failed: " + result.message).c_str());
+      break;
+    }
+    wall_seconds += result.wall_seconds;
+    objective_seconds += result.objective_seconds;
+    evaluations += static_cast<double>(result.evaluations);
+    benchmark::DoNotOptimize(result.best_f);
+  }
+  if (evaluations == 0.0) return;
+  state.counters["ns_per_evaluation"] = 1e9 * wall_seconds / evaluations;
+  state.counters["objective_ns_per_evaluation"] = 1e9 * objective_seconds / evaluations;
+  state.counters["overhead_ns_per_evaluation"] =
+      1e9 * (wall_seconds - objective_seconds) / evaluations;
+  state.counters["evaluations"] = evaluations / static_cast<double>(state.iterations());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  const auto problem = std::make_shared<const gfo::Problem>(gfo::make_problem(kProblemId));
+  for (const auto& info : gfo::solver_infos()) {
+    benchmark::RegisterBenchmark(("overhead/" + info.id + "/" + kProblemId).c_str(),
+                                 solver_overhead, problem, info.id)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
