@@ -96,24 +96,30 @@ void Evaluator::evaluate_batch(std::span<const double> xs, std::span<double> val
   const auto out = values.first(count);
   const std::size_t m = problem_.num_constraints;
   std::vector<double> g(count * m);
+  const auto book = [&](std::size_t i) {
+    out[i] = record(points.subspan(i * n, n), out[i], std::span<const double>(g).subspan(i * m, m));
+  };
+  std::size_t done = 0;  // points whose objective and constraints are known
   const auto begin = Clock::now();
   try {
-    if (problem_.objective_batch) {
-      problem_.objective_batch(points, out);
-    } else {
-      for (std::size_t i = 0; i < count; ++i)
-        out[i] = problem_.objective(points.subspan(i * n, n));
+    if (problem_.objective_batch) problem_.objective_batch(points, out);
+    for (; done < count; ++done) {
+      if (!problem_.objective_batch) out[done] = problem_.objective(points.subspan(done * n, n));
+      if (m > 0)
+        problem_.constraints(points.subspan(done * n, n),
+                             std::span<double>(g).subspan(done * m, m));
     }
-    for (std::size_t i = 0; i < count && m > 0; ++i)
-      problem_.constraints(points.subspan(i * n, n), std::span<double>(g).subspan(i * m, m));
   } catch (...) {
-    evaluations_ += count;  // the batch is spent
+    // What was evaluated before the failure is kept; the failing point is spent too.
+    objective_seconds_ += std::chrono::duration<double>(Clock::now() - begin).count();
+    for (std::size_t i = 0; i < done; ++i)
+      book(i);
+    ++evaluations_;
     throw;
   }
   objective_seconds_ += std::chrono::duration<double>(Clock::now() - begin).count();
-
   for (std::size_t i = 0; i < count; ++i)
-    out[i] = record(points.subspan(i * n, n), out[i], std::span<const double>(g).subspan(i * m, m));
+    book(i);
   for (std::size_t i = count; i < values.size(); ++i)
     values[i] = kInfinity;
   if (count < values.size()) stop_reason_ = StopReason::budget_exhausted;
