@@ -13,7 +13,12 @@
 //   objective_ns_per_evaluation RunResult::objective_seconds / evaluations
 //   overhead_ns_per_evaluation  the difference: the solver, the Evaluator's bookkeeping and
 //                               its timing of the objective
+//   cpu_ns_per_evaluation       RunResult::cpu_seconds / evaluations: the thread's CPU time,
+//                               which a loaded machine does not inflate as it does wall time
 //   evaluations                 per run (below the budget when a solver stops by itself)
+// The objective's time is measured by the Evaluator around each call (once per batch for
+// evaluate_batch), so the cost of reading the clock is split between the objective and the
+// overhead columns.
 // A run that fails skips the benchmark with the run's message.
 #include <benchmark/benchmark.h>
 
@@ -34,7 +39,7 @@ void solver_overhead(benchmark::State& state, std::shared_ptr<const gfo::Problem
   gfo::RunOptions options;
   options.budget = kBudget;
   options.seed = 1;
-  double wall_seconds = 0.0, objective_seconds = 0.0, evaluations = 0.0;
+  double wall_seconds = 0.0, cpu_seconds = 0.0, objective_seconds = 0.0, evaluations = 0.0;
   for (auto _ : state) {
     const gfo::RunResult result = gfo::solve(*problem, *solver, options);
     if (result.termination == gfo::Termination::failed) {
@@ -42,6 +47,7 @@ void solver_overhead(benchmark::State& state, std::shared_ptr<const gfo::Problem
       break;
     }
     wall_seconds += result.wall_seconds;
+    cpu_seconds += result.cpu_seconds;
     objective_seconds += result.objective_seconds;
     evaluations += static_cast<double>(result.evaluations);
     benchmark::DoNotOptimize(result.best_f);
@@ -51,6 +57,7 @@ void solver_overhead(benchmark::State& state, std::shared_ptr<const gfo::Problem
   state.counters["objective_ns_per_evaluation"] = 1e9 * objective_seconds / evaluations;
   state.counters["overhead_ns_per_evaluation"] =
       1e9 * (wall_seconds - objective_seconds) / evaluations;
+  state.counters["cpu_ns_per_evaluation"] = 1e9 * cpu_seconds / evaluations;
   state.counters["evaluations"] = evaluations / static_cast<double>(state.iterations());
 }
 
