@@ -1,0 +1,18 @@
+// The "machine" object of results.json: what ran the campaign, so that results from different
+// machines, compilers or commits are never compared unknowingly.
+//
+// Fields: cpu_model (/proc/cpuinfo), cores (std::thread::hardware_concurrency), memory_bytes
+// (/proc/meminfo), os (/etc/os-release PRETTY_NAME), kernel (uname), compiler (__VERSION__),
+// compiler_flags and build_type (as CMake configured them), libraries (versions compiled in),
+// gfobench_commit and gfobench_dirty (git run now against the source folder compiled in;
+// "unknown" and null when git or the folder is missing), date (UTC, ISO 8601).
+// Anything that cannot be read is "unknown" rather than an error.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+namespace gfo::campaign {
+
+nlohmann::json machine_info();
+
+}  // namespace gfo::campaign
