@@ -9,6 +9,8 @@ namespace gfo::cli {
 void add_problem_commands(CLI::App& app, CLI::App& list);
 // list solvers, solve
 void add_solver_commands(CLI::App& app, CLI::App& list);
+// run
+void add_campaign_commands(CLI::App& app);
 
 // Thrown by commands for input the user must correct; main prints it and exits with 2.
 struct UsageError : std::runtime_error {

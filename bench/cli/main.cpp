@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   list->require_subcommand(1);
   gfo::cli::add_problem_commands(app, *list);
   gfo::cli::add_solver_commands(app, *list);
+  gfo::cli::add_campaign_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
