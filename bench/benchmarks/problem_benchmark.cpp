@@ -14,14 +14,16 @@
 // - robot/reference/caseN and robot/production/caseN: gfo::reference::robot_apr20_average_force
 //   and RobotApr20Model::average_force at the Table 2 design of case N on the paper's 19 x 19 =
 //   361-point grid.
-// - robot/speedup/caseN: both in the same loop, timed separately; counters reference_us,
-//   production_us and speedup (reference time / production time).
+// - robot/speedup/caseN: both in the same loop, timed separately by the thread's CPU clock;
+//   counters reference_us, production_us (per call) and speedup (reference / production).
 // Before timing, each robot benchmark checks once that the two agree to 1e-12 relative and
 // skips with an error otherwise.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <time.h>
+
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +33,15 @@
 #include "problems/robot_apr20.hpp"
 
 namespace {
+
+// Set by a benchmark that skips with an error, so that the program (and its ctest smoke run)
+// fails rather than reporting a skipped line nobody reads.
+bool any_error = false;
+
+void fail(benchmark::State& state, const std::string& message) {
+  any_error = true;
+  state.SkipWithError(message.c_str());
+}
 
 constexpr double kAgreement = 1e-12;  // relative, between reference and production
 constexpr std::size_t kPaperGridPoints = 361;
@@ -64,7 +75,7 @@ void register_problem(const std::string& id) {
 }
 
 // The model, design and config of one case, checked once: the grid is the paper's and the two
-// implementations agree. Returns false (after SkipWithError) otherwise.
+// implementations agree. Returns false (after fail) otherwise.
 struct RobotCase {
   gfo::RobotApr20Config config;
   std::vector<double> design;
@@ -75,19 +86,20 @@ struct RobotCase {
     design = gfo::robot_apr20_table2_design(case_number);
     model = std::make_unique<gfo::RobotApr20Model>(config);
     if (model->grid_points() != kPaperGridPoints) {
-      state.SkipWithError(
-          ("grid has " + std::to_string(model->grid_points()) + " points; expected the paper's 361")
-              .c_str());
+      fail(state, "grid has " + std::to_string(model->grid_points()) +
+                      " points; expected the paper's 361");
       return false;
     }
     const double reference = gfo::reference::robot_apr20_average_force(config, design);
     const double production = model->average_force(design);
     const double relative = std::abs(production - reference) / std::abs(reference);
     if (!std::isfinite(reference) || !(relative <= kAgreement)) {
-      state.SkipWithError(("reference fav " + std::to_string(reference) + " and production fav " +
-                           std::to_string(production) + " differ by " + std::to_string(relative) +
-                           " relative; expected at most 1e-12")
-                              .c_str());
+      char message[256];
+      std::snprintf(message, sizeof message,
+                    "reference fav %.17g and production fav %.17g differ by %.3g relative; "
+                    "expected at most %.0e",
+                    reference, production, relative, kAgreement);
+      fail(state, message);
       return false;
     }
     return true;
@@ -112,32 +124,37 @@ void robot_production(benchmark::State& state, int case_number) {
   }
 }
 
-// Both in one loop, so the ratio comes from one run under the same machine load. Production
-// calls go in groups so that its time is well above the clock's resolution and cost.
+// Both in one loop, so the ratio comes from one run under the same machine load, each timed
+// by the thread's CPU clock, which a loaded machine does not inflate as it does wall time.
+// Production calls go in groups so that their time is far above the clock's cost (a system
+// call, a fraction of a microsecond).
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 void robot_speedup(benchmark::State& state, int case_number) {
-  using Clock = std::chrono::steady_clock;
-  constexpr int kProductionCalls = 16;
+  constexpr int kProductionCalls = 64;
   RobotCase robot;
   if (!robot.prepare(case_number, state)) return;
-  Clock::duration reference_time{}, production_time{};
+  double reference_seconds = 0.0, production_seconds = 0.0;
   for (auto _ : state) {
-    const auto t0 = Clock::now();
+    const double t0 = thread_cpu_seconds();
     double f = gfo::reference::robot_apr20_average_force(robot.config, robot.design);
     benchmark::DoNotOptimize(f);
-    const auto t1 = Clock::now();
+    const double t1 = thread_cpu_seconds();
     for (int i = 0; i < kProductionCalls; ++i) {
       double g = robot.model->average_force(robot.design);
       benchmark::DoNotOptimize(g);
     }
-    const auto t2 = Clock::now();
-    reference_time += t1 - t0;
-    production_time += t2 - t1;
+    const double t2 = thread_cpu_seconds();
+    reference_seconds += t1 - t0;
+    production_seconds += t2 - t1;
   }
   const double iterations = static_cast<double>(state.iterations());
-  const double reference_us =
-      std::chrono::duration<double, std::micro>(reference_time).count() / iterations;
-  const double production_us = std::chrono::duration<double, std::micro>(production_time).count() /
-                               (iterations * kProductionCalls);
+  const double reference_us = 1e6 * reference_seconds / iterations;
+  const double production_us = 1e6 * production_seconds / (iterations * kProductionCalls);
   state.counters["reference_us"] = reference_us;
   state.counters["production_us"] = production_us;
   state.counters["speedup"] = reference_us / production_us;
@@ -160,5 +177,5 @@ int main(int argc, char** argv) {
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  return any_error ? 1 : 0;
 }

@@ -30,6 +30,15 @@
 
 namespace {
 
+// Set by a benchmark that skips with an error, so that the program (and its ctest smoke run)
+// fails rather than reporting a skipped line nobody reads.
+bool any_error = false;
+
+void fail(benchmark::State& state, const std::string& message) {
+  any_error = true;
+  state.SkipWithError(message.c_str());
+}
+
 constexpr std::uint64_t kBudget = 100000;
 constexpr const char* kProblemId = "sphere-10";
 
@@ -43,7 +52,7 @@ void solver_overhead(benchmark::State& state, std::shared_ptr<const gfo::Problem
   for (auto _ : state) {
     const gfo::RunResult result = gfo::solve(*problem, *solver, options);
     if (result.termination == gfo::Termination::failed) {
-      state.SkipWithError((solver_id + " failed: " + result.message).c_str());
+      fail(state, solver_id + " failed: " + result.message);
       break;
     }
     wall_seconds += result.wall_seconds;
@@ -75,5 +84,5 @@ int main(int argc, char** argv) {
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  return any_error ? 1 : 0;
 }
