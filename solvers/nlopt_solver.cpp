@@ -139,10 +139,11 @@ std::string_view nlopt_solver_id(NloptMethod method) {
 
 void NloptOptions::read(ParameterReader& reader) {
   if (has_population())
-    population = reader.integer("population", population,
-                                "population size; 0 = NLopt's default (CRS2: 10(n+1), ISRES: "
-                                "20(n+1), ESCH: 40 parents and 60 offspring)",
-                                0, kMaxPopulation);
+    population =
+        reader.integer("population", population,
+                       "population size (ESCH: parents, with 1.5 times as many offspring); "
+                       "0 = NLopt's default (CRS2: 10(n+1), ISRES: 20(n+1), ESCH: 40)",
+                       0, kMaxPopulation);
   xtol_rel = reader.real("xtol_rel", xtol_rel,
                          "stop when a step changes x by less than this fraction; 0 = off", 0.0);
   ftol_rel = reader.real("ftol_rel", ftol_rel,
