@@ -297,14 +297,16 @@ CampaignSpec default_campaign() {
     spec.problems.push_back("robot-apr20-case" + std::to_string(c));
   for (const auto& info : solver_infos())
     spec.solvers.push_back({info.id, info.id, {}});
-  // Coarse targets show which methods get anywhere; the fine ones are Table 2 of Segla et
-  // al. (1998): the published fav for cases 1 and 4, Table 2's design evaluated by our model
-  // (rounded up) where the paper withholds its value, and one finer still.
+  // Coarse targets show which methods get anywhere. Then Table 2 of Segla et al. (1998): the
+  // published fav for cases 1 (3.15 N) and 4 (46.09412 N); where the paper withholds it, Table
+  // 2's design evaluated by our model, rounded up (case 2: 0.8545 N, case 3: 4.2903 N). The finer
+  // targets are below the paper's designs: controlled random search gets there in 100000
+  // evaluations on cases 1-3, and several methods pass 46.0937 N on case 4.
   spec.targets = {
-      {"robot-apr20-case1", {100, 30, 10, 3.15, 3.0}},
-      {"robot-apr20-case2", {100, 30, 10, 1.0, 0.855, 0.8}},
-      {"robot-apr20-case3", {100, 30, 10, 4.3, 4.0}},
-      {"robot-apr20-case4", {100, 60, 50, 46.09412, 46.0}},
+      {"robot-apr20-case1", {100, 30, 10, 3.15, 1, 0.1, 0.01}},
+      {"robot-apr20-case2", {100, 30, 10, 1, 0.855, 0.5, 0.25}},
+      {"robot-apr20-case3", {100, 30, 10, 4.3, 1, 0.1, 0.01}},
+      {"robot-apr20-case4", {100, 60, 50, 46.1, 46.09412, 46.0937}},
   };
   return spec;
 }
