@@ -9,3 +9,6 @@ target_link_libraries(solver_benchmark PRIVATE gfo::problems gfo::solvers benchm
 
 # The smoke runs of both programs are in tests/CMakeLists.txt: ctest only sees tests added after
 # the top level's enable_testing(), which comes after add_subdirectory(bench).
+
+add_executable(campaign_benchmark campaign_benchmark.cpp)
+target_link_libraries(campaign_benchmark PRIVATE gfo::campaign benchmark::benchmark)
