@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   gfo::cli::add_problem_commands(app, *list);
   gfo::cli::add_solver_commands(app, *list);
   gfo::cli::add_campaign_commands(app);
+  gfo::cli::add_report_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

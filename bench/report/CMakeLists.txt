@@ -1,7 +1,10 @@
 # Regression tracking and reports: compare, report, history.
 add_library(gfo_report
   compare.cpp
+  gnuplot.cpp
+  html_report.cpp
   mann_whitney.cpp
+  robot_config.cpp
   trial_statistics.cpp
 )
 add_library(gfo::report ALIAS gfo_report)
