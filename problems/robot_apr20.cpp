@@ -99,9 +99,8 @@ RobotApr20Model::RobotApr20Model(const RobotApr20Config& config) : config_(confi
   const double ky_link7 = g7 * c.d_m / b + g6 * c.q_m / c.l6_m;
 
   const auto n = static_cast<std::size_t>(c.grid_x) * static_cast<std::size_t>(c.grid_y);
-  for (auto* column :
-       {&grid_.x, &grid_.y, &grid_.cos_phi1, &grid_.sin_phi1, &grid_.cos_v, &grid_.sin_v,
-        &grid_.f0x, &grid_.f0y, &grid_.u5x, &grid_.u5y, &grid_.u7x, &grid_.u7y})
+  for (auto* column : {&grid_.x, &grid_.y, &grid_.cos_phi1, &grid_.sin_phi1, &grid_.cos_v,
+                       &grid_.sin_v, &grid_.inv_sin_phi2, &grid_.f0x, &grid_.f0y})
     column->reserve(n);
   const auto step = [](double lo, double hi, int count, int i) {
     return count == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / (count - 1);
@@ -129,14 +128,11 @@ RobotApr20Model::RobotApr20Model(const RobotApr20Config& config) : config_(confi
       grid_.sin_phi1.push_back(sf1);
       grid_.cos_v.push_back(cv);
       grid_.sin_v.push_back(sv);
+      grid_.inv_sin_phi2.push_back(1.0 / sf2);
       // (10): Fx = [cf1 cv kx + cv M5P / a + cf1 M7P / b] / sf2
       grid_.f0x.push_back(cf1 * cv * kx / sf2);
-      grid_.u5x.push_back(cv / (a * sf2));
-      grid_.u7x.push_back(cf1 / (b * sf2));
       // (11): Fy = [cf1 sv ky - sv M5P / a + sf1 cv ky_link7 - sf1 M7P / b] / sf2 + G8
       grid_.f0y.push_back((cf1 * sv * ky + sf1 * cv * ky_link7) / sf2 + g8);
-      grid_.u5y.push_back(-sv / (a * sf2));
-      grid_.u7y.push_back(-sf1 / (b * sf2));
     }
   }
 }
@@ -163,12 +159,18 @@ double RobotApr20Model::sum_force(std::span<const double> design, double* fx_out
   const double c10 = std::cos(phi10), s10 = std::sin(phi10);
   const double c20 = std::cos(phi20), s20 = std::sin(phi20);
 
+  // M5P / a and M7P / b are what (10) and (11) use; fold the constant divisors in once.
+  const double m5_scale = -k1e1 / c.a_m, m7_scale = k2e2 / c.b_m;
+
   const Grid& g = grid_;
   const std::size_t n = g.size();
   const double* cf1 = g.cos_phi1.data();
   const double* sf1 = g.sin_phi1.data();
   const double* cv = g.cos_v.data();
   const double* sv = g.sin_v.data();
+  const double* inv_sf2 = g.inv_sin_phi2.data();
+  const double* f0x = g.f0x.data();
+  const double* f0y = g.f0y.data();
   double sum = 0.0;
 #pragma omp simd reduction(+ : sum)
   for (std::size_t i = 0; i < n; ++i) {
@@ -180,11 +182,11 @@ double RobotApr20Model::sum_force(std::span<const double> design, double* fx_out
     const double b1 = e1 * ca - lx1;
     const double b2 = ly1 - e1 * sa;
     const double r1 = std::sqrt(b1 * b1 + b2 * b2);
-    const double inv1 = kPrinted ? (std::abs(b2) > tiny1 ? b2 / (std::abs(b2) * r1) : kNaN)
-                                 : (r1 > tiny1 ? 1.0 / r1 : kNaN);
-    const double m5p = -k1e1 * (slack1 + r1) * (ly1 * ca - lx1 * sa) * inv1;
-    double fx = g.f0x[i] + g.u5x[i] * m5p;
-    double fy = g.f0y[i] + g.u5y[i] * m5p;
+    const double sign1 = kPrinted ? (std::abs(b2) > tiny1 ? std::copysign(1.0, b2) : kNaN)
+                                  : (r1 > tiny1 ? 1.0 : kNaN);
+    const double lever1 = sign1 * (ly1 * ca - lx1 * sa);
+    double m5 = m5_scale * (slack1 + r1) * lever1;  // times 1/r1 below: M5P / a
+    double m7 = 0.0;
     if constexpr (kSpring2) {
       // (5a)-(5d) with psi = 3 pi/2 - phi20 - (phi1 - phi2): cos(psi) = -sin(theta), sin(psi)
       // = -cos(theta), theta = phi20 + phi1 - phi2; sin(psi - beta2) = sign(a1) (ly2 sin(psi)
@@ -195,12 +197,19 @@ double RobotApr20Model::sum_force(std::span<const double> design, double* fx_out
       const double a1 = e2 * cpsi + ly2;
       const double a2 = e2 * spsi + lx2;
       const double r2 = std::sqrt(a1 * a1 + a2 * a2);
-      const double inv2 = kPrinted ? (std::abs(a1) > tiny2 ? a1 / (std::abs(a1) * r2) : kNaN)
-                                   : (r2 > tiny2 ? 1.0 / r2 : kNaN);
-      const double m7p = k2e2 * (slack2 + r2) * (ly2 * spsi - lx2 * cpsi) * inv2;
-      fx += g.u7x[i] * m7p;
-      fy += g.u7y[i] * m7p;
+      const double sign2 = kPrinted ? (std::abs(a1) > tiny2 ? std::copysign(1.0, a1) : kNaN)
+                                    : (r2 > tiny2 ? 1.0 : kNaN);
+      m7 = m7_scale * (slack2 + r2) * sign2 * (ly2 * spsi - lx2 * cpsi);  // times 1/r2: M7P / b
+      // One division for both springs: 1/r1 = r2 / (r1 r2), 1/r2 = r1 / (r1 r2).
+      const double inv_r1r2 = 1.0 / (r1 * r2);
+      m5 *= r2 * inv_r1r2;
+      m7 *= r1 * inv_r1r2;
+    } else {
+      m5 /= r1;
     }
+    // (10), (11) regrouped: F = F0 + (cv, -sv) M5P / (a sf2) + (cf1, -sf1) M7P / (b sf2).
+    const double fx = f0x[i] + inv_sf2[i] * (cv[i] * m5 + cf1[i] * m7);
+    const double fy = f0y[i] - inv_sf2[i] * (sv[i] * m5 + sf1[i] * m7);
     if constexpr (kStore) {
       fx_out[i] = fx;
       fy_out[i] = fy;

@@ -12,7 +12,8 @@
 // reactions, so at each grid point (Fx, Fy) = F0 + u5 * M5P + u7 * M7P, where F0, u5 and u7
 // depend only on the grid point and the specified values (they are (10) and (11) regrouped, with
 // no division by cos(phi1) or cos(phi1 - phi2)), and M5P, M7P are the spring moments (6a), (5a).
-// The constructor precomputes F0, u5, u7 and the angles of every grid point; an evaluation is
+// The constructor precomputes F0, 1/sin(phi2) and the angles of every grid point (u5 and u7 are
+// those angles over a sin(phi2) and b sin(phi2)); an evaluation is
 // then a loop over the grid with no trigonometry. bench/robot_apr20_reference.cpp keeps a direct
 // transcription of the printed equations as the baseline it is checked and timed against.
 //
@@ -112,9 +113,8 @@ class RobotApr20Model {
     std::vector<double> x, y;
     std::vector<double> cos_phi1, sin_phi1;  // cf1, sf1
     std::vector<double> cos_v, sin_v;        // cv, sv: of phi1 - phi2
+    std::vector<double> inv_sin_phi2;        // 1 / sf2
     std::vector<double> f0x, f0y;            // force with both spring moments zero
-    std::vector<double> u5x, u5y;            // d(Fx, Fy) / dM5P
-    std::vector<double> u7x, u7y;            // d(Fx, Fy) / dM7P
     std::size_t size() const { return x.size(); }
   };
 
