@@ -47,8 +47,10 @@ std::string duration_text(double seconds) {
     std::snprintf(text, sizeof text, "%lldh%02lldm", total / 3600, total / 60 % 60);
   else if (total >= 60)
     std::snprintf(text, sizeof text, "%lldm%02llds", total / 60, total % 60);
-  else
+  else if (seconds >= 10)
     std::snprintf(text, sizeof text, "%llds", total);
+  else
+    std::snprintf(text, sizeof text, "%.1fs", seconds);
   return text;
 }
 
@@ -128,7 +130,7 @@ void print_summary(const std::vector<campaign::SummaryRow>& rows) {
       problem = row.problem;
       std::vector<std::string> header = {"solver", "trials", "failed", "best f median", "q1", "q3"};
       for (const auto& target : row.targets)
-        header.push_back("f<=" + format_number(target.target) + ": ok, ERT");
+        header.push_back("f<=" + format_number(target.target));
       header.insert(header.end(), {"wall s (median)", "objective share"});
       table = std::make_unique<Table>(header);
     }
@@ -139,13 +141,17 @@ void print_summary(const std::vector<campaign::SummaryRow>& rows) {
                                       format_number(row.best_f_q1),
                                       format_number(row.best_f_q3)};
     for (const auto& target : row.targets)
-      cells.push_back(format_number(100.0 * target.success_rate, 3) + "%, " +
-                      (target.ert ? format_number(*target.ert, 4) : "-"));
+      cells.push_back(std::to_string(std::lround(100.0 * target.success_rate)) + "% " +
+                      (target.ert ? format_number(*target.ert, 3) : "-"));
     cells.push_back(format_number(row.wall_seconds_median, 3));
     cells.push_back(share_text(row.objective_share));
     table->add(std::move(cells));
   }
   flush();
+  if (!rows.empty())
+    std::cout << "\nf<=t: share of trials whose best f reached t, and ERT (expected evaluations to "
+                 "reach t: evaluations of all trials until they reached t or ended, divided by "
+                 "the successes)\n";
 }
 
 int run(const RunArguments& arguments) {
