@@ -2,6 +2,7 @@
 add_library(gfo_report
   compare.cpp
   gnuplot.cpp
+  history.cpp
   html_report.cpp
   mann_whitney.cpp
   robot_config.cpp

@@ -1,5 +1,7 @@
 #include "bench/report/trial_statistics.hpp"
 
+#include "bench/campaign/statistics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,35 +14,26 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }
 
 double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(values.begin(), values.end());
-  const double position = q * static_cast<double>(values.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  const double weight = position - static_cast<double>(below);
-  if (weight == 0.0 || values[below] == values[above]) return values[below];
-  return values[below] + weight * (values[above] - values[below]);
+  return campaign::quantile(std::move(values), q);
 }
 
 TargetStatistics target_statistics(std::span<const campaign::Trial* const> trials,
                                    std::size_t index) {
   TargetStatistics s;
   s.trials = trials.size();
-  double evaluations = 0.0;
+  std::vector<campaign::RunToTarget> runs;
   for (const campaign::Trial* trial : trials) {
     if (index < trial->evaluations_to_target.size())
       s.target = trial->evaluations_to_target[index].target;
-    const double hit = evaluations_to_target(*trial, index);
-    if (std::isfinite(hit)) {
-      ++s.successes;
-      evaluations += hit;
-    } else {
-      evaluations += static_cast<double>(trial->run.evaluations);
-    }
+    campaign::RunToTarget run;
+    run.evaluations = trial->run.evaluations;
+    if (index < trial->evaluations_to_target.size())
+      run.evaluations_to_target = trial->evaluations_to_target[index].evaluations;
+    s.successes += run.evaluations_to_target ? 1 : 0;
+    runs.push_back(run);
   }
-  s.success_rate =
-      s.trials ? static_cast<double>(s.successes) / static_cast<double>(s.trials) : 0.0;
-  s.ert = s.successes ? evaluations / static_cast<double>(s.successes) : kInfinity;
+  s.success_rate = runs.empty() ? 0.0 : campaign::success_rate(runs);
+  s.ert = campaign::expected_running_time(runs).value_or(kInfinity);
   return s;
 }
 

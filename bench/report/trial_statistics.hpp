@@ -1,5 +1,6 @@
 // Statistics over the trials of one (problem, solver) for compare, report and history:
-// quantiles, COCO's expected running time and success rates.
+// quantiles, COCO's expected running time and success rates, by the campaign's definitions
+// (bench/campaign/statistics.hpp), so that report and summary.csv agree.
 //
 // Contract:
 // - quantile is type 7 of Hyndman and Fan (linear between order statistics, R's and numpy's
