@@ -1,6 +1,8 @@
 add_library(gfo_solvers
   evaluator.cpp
+  ga.cpp
   mc.cpp
+  mc_reduce.cpp
   nlopt_solver.cpp
   random.cpp
   registry.cpp

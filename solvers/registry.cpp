@@ -3,7 +3,9 @@
 #include <stdexcept>
 
 #include "problems/suggest.hpp"
+#include "solvers/ga.hpp"
 #include "solvers/mc.hpp"
+#include "solvers/mc_reduce.hpp"
 #include "solvers/nlopt_solver.hpp"
 
 namespace gfo {
@@ -34,6 +36,8 @@ const SolverInfo& find(std::string_view id) {
 const std::vector<SolverInfo>& solver_infos() {
   static const std::vector<SolverInfo> infos = {
       {"mc", "monte-carlo", "pure Monte Carlo: uniform samples in the box", make<MonteCarlo>},
+      {"mc-reduce", "monte-carlo", "GOOD's Monte Carlo with interval reduction around the best", make<McReduce>},
+      {"ga", "genetic", "GOOD's binary-coded genetic algorithm with restarts in shrunk intervals", make<GeneticAlgorithm>},
       {"nlopt-crs2", "nlopt", "GN_CRS2_LM: controlled random search", make<NloptCrs2>},
       {"nlopt-isres", "nlopt", "GN_ISRES: ranking ES, constrained", make<NloptIsres>},
       {"nlopt-direct", "nlopt", "GN_DIRECT: dividing rectangles", make<NloptDirect>},

@@ -1,0 +1,421 @@
+#include "solvers/ga.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "solvers/mc_reduce.hpp"
+
+namespace gfo {
+
+namespace ga {
+
+int bits_for_tolerance(double interval_width, double tol) {
+  if (!(interval_width > 0.0)) return 1;
+  // log2 of an exact power of two ratio may come out a hair above the integer; without the
+  // allowance a tolerance of exactly si / 1024 would get 11 bits instead of the 10 of eq. (19).
+  const double exact = std::log2(interval_width / tol);
+  const double nb = std::ceil(exact - 1e-9);
+  return static_cast<int>(std::clamp(nb, 1.0, static_cast<double>(kMaxBits)));
+}
+
+Coding make_coding(double lower, double upper, int bits) {
+  Coding coding;
+  coding.lower = lower;
+  coding.upper = upper;
+  coding.bits = bits;
+  coding.step = (upper - lower) / static_cast<double>(coding.max_code());
+  return coding;
+}
+
+std::uint64_t to_gray(std::uint64_t binary) {
+  return binary ^ (binary >> 1);
+}
+
+std::uint64_t from_gray(std::uint64_t gray) {
+  for (int shift = 1; shift < 64; shift <<= 1)
+    gray ^= gray >> shift;
+  return gray;
+}
+
+std::uint64_t encode(const Coding& coding, double x) {
+  if (!(coding.step > 0.0)) return 0;
+  const double position = (std::clamp(x, coding.lower, coding.upper) - coding.lower) / coding.step;
+  const auto code = std::min(static_cast<std::uint64_t>(std::llround(position)), coding.max_code());
+  return coding.gray ? to_gray(code) : code;
+}
+
+double decode(const Coding& coding, std::uint64_t code) {
+  if (coding.gray) code = from_gray(code);
+  if (code == coding.max_code()) return coding.upper;  // exact, whatever the rounding of step
+  return std::min(coding.lower + static_cast<double>(code) * coding.step, coding.upper);
+}
+
+void crossover(std::uint64_t parent_a, std::uint64_t parent_b, int bits, int cut,
+               std::uint64_t& child_a, std::uint64_t& child_b) {
+  const int tail_bits = bits - cut;
+  const std::uint64_t tail =
+      tail_bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << tail_bits) - 1;
+  child_a = (parent_a & ~tail) | (parent_b & tail);
+  child_b = (parent_b & ~tail) | (parent_a & tail);
+}
+
+BitMutation::BitMutation(double probability)
+    : probability_(probability), log_keep_(std::log1p(-probability)) {}
+
+std::uint64_t BitMutation::next_gap(Rng& rng) const {
+  if (probability_ >= 1.0) return 0;
+  if (probability_ <= 0.0) return std::numeric_limits<std::uint64_t>::max();
+  // Inversion of the geometric distribution: P(gap >= k) = (1 - p)^k. 1 - uniform() is in (0, 1].
+  const double gap = std::floor(std::log(1.0 - rng.uniform()) / log_keep_);
+  return gap >= 1.8e19 ? std::numeric_limits<std::uint64_t>::max()
+                       : static_cast<std::uint64_t>(gap);
+}
+
+void BitMutation::apply(std::span<std::uint64_t> codes, std::span<const int> bits, Rng& rng) {
+  if (!gap_drawn_) {
+    gap_ = next_gap(rng);
+    gap_drawn_ = true;
+  }
+  std::size_t variable = 0;
+  for (auto& code : codes) {
+    const auto width = static_cast<std::uint64_t>(bits[variable]);
+    while (gap_ < width) {
+      code ^= std::uint64_t{1} << gap_;
+      const std::uint64_t next = next_gap(rng);
+      gap_ = next >= std::numeric_limits<std::uint64_t>::max() - gap_ ? next : gap_ + 1 + next;
+    }
+    if (gap_ != std::numeric_limits<std::uint64_t>::max()) gap_ -= width;
+    if (++variable == bits.size()) variable = 0;
+  }
+}
+
+}  // namespace ga
+
+namespace {
+
+[[noreturn]] void refuse(const std::string& field, const std::string& value,
+                         const std::string& expected) {
+  throw std::invalid_argument("ga: " + field + " is " + value + "; expected " + expected);
+}
+
+// A population stored row by row: codes and decoded designs (population x dimension) and values.
+struct Population {
+  Population(std::size_t size, std::size_t dimension)
+      : codes(size * dimension), x(size * dimension), values(size) {}
+  std::vector<std::uint64_t> codes;
+  std::vector<double> x;
+  std::vector<double> values;
+};
+
+// The state of one run; lives on minimize()'s stack.
+class Run {
+ public:
+  Run(const GaOptions& options, Evaluator& evaluator, std::uint64_t seed)
+      : options_(options),
+        evaluator_(evaluator),
+        rng_(seed),
+        mutation_(options.mutation_probability),
+        n_(evaluator.dimension()),
+        size_(static_cast<std::size_t>(options.population)),
+        elites_(static_cast<std::size_t>(options.elites)),
+        box_lower_(evaluator.lower()),
+        box_upper_(evaluator.upper()),
+        lower_(box_lower_.begin(), box_lower_.end()),
+        upper_(box_upper_.begin(), box_upper_.end()),
+        codings_(n_),
+        bits_(n_),
+        current_(size_, n_),
+        next_(size_, n_),
+        order_(size_),
+        rank_weights_(size_),
+        spare_(n_),
+        best_x_(n_),
+        roulette_(options.selection == "roulette"),
+        gray_(options.coding == "gray") {
+    // Rank roulette: cumulative weights N, N-1, ..., 1 of the designs sorted best first.
+    double total = 0.0;
+    for (std::size_t r = 0; r < size_; ++r)
+      rank_weights_[r] = total += static_cast<double>(size_ - r);
+  }
+
+  [[noreturn]] void run() {
+    derive_codings();
+    fill_random(current_, 0);
+    evaluate(current_, 0);
+    for (;;) {  // ends when the evaluator's budget, target or time limit stops it
+      if (stagnant_generations_ >= options_.stagnation_generations) {
+        restart();
+      } else {
+        next_generation();
+      }
+    }
+  }
+
+ private:
+  void derive_codings() {
+    for (std::size_t j = 0; j < n_; ++j) {
+      const int nb = options_.bits > 0
+                         ? static_cast<int>(options_.bits)
+                         : ga::bits_for_tolerance(upper_[j] - lower_[j],
+                                                  options_.tolerance * (upper_[j] - lower_[j]));
+      codings_[j] = ga::make_coding(lower_[j], upper_[j], nb);
+      codings_[j].gray = gray_;
+      bits_[j] = nb;
+    }
+  }
+
+  std::uint64_t* codes(Population& p, std::size_t i) { return p.codes.data() + i * n_; }
+  double* x(Population& p, std::size_t i) { return p.x.data() + i * n_; }
+
+  void decode_row(Population& p, std::size_t i) {
+    const std::uint64_t* c = codes(p, i);
+    double* xi = x(p, i);
+    for (std::size_t j = 0; j < n_; ++j)
+      xi[j] = ga::decode(codings_[j], c[j]);
+  }
+
+  // Random codes (uniform bits straight from the generator) for rows first.. of p.
+  void fill_random(Population& p, std::size_t first) {
+    for (std::size_t i = first; i < size_; ++i) {
+      std::uint64_t* c = codes(p, i);
+      for (std::size_t j = 0; j < n_; ++j)
+        c[j] = rng_() & codings_[j].max_code();
+      decode_row(p, i);
+    }
+  }
+
+  // Evaluates rows first.. of p in one batch and updates the best design found.
+  void evaluate(Population& p, std::size_t first) {
+    const std::size_t count = size_ - first;
+    if (count == 0) return;
+    const auto values = std::span(p.values).subspan(first, count);
+    evaluator_.evaluate_batch(std::span(p.x).subspan(first * n_, count * n_), values);
+    for (std::size_t i = first; i < size_; ++i) {
+      if (p.values[i] < best_value_) {
+        best_value_ = p.values[i];
+        std::copy_n(x(p, i), n_, best_x_.begin());
+      }
+    }
+    // A generation counts as stagnant unless the best beats the value of the last counted
+    // improvement by the relative tolerance, so that a creeping series of tiny gains does not
+    // hold off a restart forever.
+    if (improves_on(reference_value_)) {
+      reference_value_ = best_value_;
+      stagnant_generations_ = 0;
+    } else {
+      ++stagnant_generations_;
+    }
+  }
+
+  bool improves_on(double reference) const {
+    if (!std::isfinite(reference)) return std::isfinite(best_value_);
+    return best_value_ < reference - options_.stagnation_tolerance * std::abs(reference);
+  }
+
+  std::size_t select() {
+    if (roulette_) {
+      const double u = rng_.uniform() * rank_weights_.back();
+      const auto r = static_cast<std::size_t>(
+          std::upper_bound(rank_weights_.begin(), rank_weights_.end(), u) - rank_weights_.begin());
+      return order_[std::min(r, size_ - 1)];
+    }
+    std::size_t winner = static_cast<std::size_t>(rng_.below(size_));
+    for (long long t = 1; t < options_.tournament_size; ++t) {
+      const auto other = static_cast<std::size_t>(rng_.below(size_));
+      if (current_.values[other] < current_.values[winner]) winner = other;
+    }
+    return winner;
+  }
+
+  void sort_order() {
+    for (std::size_t i = 0; i < size_; ++i)
+      order_[i] = i;
+    const auto better = [this](std::size_t a, std::size_t b) {
+      return current_.values[a] < current_.values[b] ||
+             (current_.values[a] == current_.values[b] && a < b);
+    };
+    if (roulette_) {
+      std::sort(order_.begin(), order_.end(), better);
+    } else {
+      std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(elites_),
+                        order_.end(), better);
+    }
+  }
+
+  void next_generation() {
+    sort_order();
+    for (std::size_t e = 0; e < elites_; ++e)
+      copy_row(current_, order_[e], next_, e);
+    for (std::size_t i = elites_; i < size_; i += 2) {
+      const std::uint64_t* a = codes(current_, select());
+      const std::uint64_t* b = codes(current_, select());
+      std::uint64_t* child_a = codes(next_, i);
+      // With an odd number of children the last pair's second child is discarded.
+      std::uint64_t* child_b = i + 1 < size_ ? codes(next_, i + 1) : spare_.data();
+      for (std::size_t j = 0; j < n_; ++j) {
+        if (rng_.uniform() < options_.crossover_probability) {
+          const int nb = bits_[j];
+          const int cut = nb == 1 ? 0 : 1 + static_cast<int>(rng_.below(nb - 1));
+          ga::crossover(a[j], b[j], nb, cut, child_a[j], child_b[j]);
+        } else {
+          child_a[j] = a[j];
+          child_b[j] = b[j];
+        }
+      }
+    }
+    const std::size_t children = size_ - elites_;
+    mutation_.apply(std::span(next_.codes).subspan(elites_ * n_, children * n_), bits_, rng_);
+    for (std::size_t i = elites_; i < size_; ++i)
+      decode_row(next_, i);
+    std::swap(current_, next_);
+    evaluate(current_, elites_);
+  }
+
+  void copy_row(Population& from, std::size_t i, Population& to, std::size_t k) {
+    std::copy_n(codes(from, i), n_, codes(to, k));
+    std::copy_n(x(from, i), n_, x(to, k));
+    to.values[k] = from.values[i];
+  }
+
+  void restart() {
+    ++restarts_;
+    // A zoom that found nothing better than the design it was centred on sends the next
+    // population back to the whole box; after that the zooming starts again.
+    const bool zoom = std::isfinite(best_value_) &&
+                      !(last_restart_was_zoom_ && !improves_on(value_at_last_restart_));
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (zoom) {
+        const double floor_width = options_.min_width * (box_upper_[j] - box_lower_[j]);
+        reduce_interval(lower_[j], upper_[j], best_x_[j], options_.restart_shrink, floor_width,
+                        box_lower_[j], box_upper_[j], lower_[j], upper_[j]);
+      } else {
+        lower_[j] = box_lower_[j];
+        upper_[j] = box_upper_[j];
+      }
+    }
+    last_restart_was_zoom_ = zoom;
+    value_at_last_restart_ = best_value_;
+    derive_codings();
+    std::size_t first = 0;
+    if (std::isfinite(best_value_) && zoom) {
+      std::uint64_t* c = codes(current_, 0);
+      for (std::size_t j = 0; j < n_; ++j)
+        c[j] = ga::encode(codings_[j], best_x_[j]);
+      // The elite keeps its exact design and value; its code is the nearest on the new grid.
+      std::copy_n(best_x_.begin(), n_, x(current_, 0));
+      current_.values[0] = best_value_;
+      first = 1;
+    }
+    fill_random(current_, first);
+    evaluate(current_, first);
+    reference_value_ = best_value_;
+    stagnant_generations_ = 0;
+  }
+
+  const GaOptions& options_;
+  Evaluator& evaluator_;
+  Rng rng_;
+  ga::BitMutation mutation_;
+  std::size_t n_;
+  std::size_t size_;
+  std::size_t elites_;
+  std::span<const double> box_lower_, box_upper_;
+  std::vector<double> lower_, upper_;  // the current search intervals
+  std::vector<ga::Coding> codings_;
+  std::vector<int> bits_;
+  Population current_, next_;
+  std::vector<std::size_t> order_;
+  std::vector<double> rank_weights_;
+  std::vector<std::uint64_t> spare_;
+  std::vector<double> best_x_;
+  bool roulette_;
+  bool gray_;
+  double best_value_ = std::numeric_limits<double>::infinity();
+  double reference_value_ = std::numeric_limits<double>::infinity();  // see evaluate()
+  long long stagnant_generations_ = 0;
+  long long restarts_ = 0;
+  bool last_restart_was_zoom_ = false;
+  double value_at_last_restart_ = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace
+
+void GaOptions::read(ParameterReader& reader) {
+  population = reader.integer("population", population, "designs per generation");
+  crossover_probability =
+      reader.real("crossover_probability", crossover_probability,
+                  "probability that a variable's bit strings are crossed over, in [0, 1]");
+  mutation_probability = reader.real("mutation_probability", mutation_probability,
+                                     "probability that a bit flips, in [0, 1]");
+  bits = reader.integer("bits", bits,
+                        "bits per variable, in [0, 52]; 0: derived from tolerance (eq. 19)");
+  coding = reader.choice("coding", coding, {"gray", "binary"},
+                         "code of a variable's grid index: reflected Gray code or plain binary");
+  tolerance = reader.real("tolerance", tolerance,
+                          "coding tolerance relative to each interval, in (0, 1), used when "
+                          "bits = 0: nb = ceil(log2(1 / tolerance)) (eq. 19)");
+  selection = reader.choice("selection", selection, {"tournament", "roulette"},
+                            "parent choice; roulette uses linear rank weights");
+  tournament_size = reader.integer("tournament_size", tournament_size,
+                                   "designs compared per tournament, in [1, population]");
+  elites = reader.integer("elites", elites,
+                          "best designs passed unchanged to the next generation, in "
+                          "[0, population - 1]");
+  stagnation_generations =
+      reader.integer("stagnation_generations", stagnation_generations,
+                     "generations without improvement of the best before a restart");
+  stagnation_tolerance =
+      reader.real("stagnation_tolerance", stagnation_tolerance,
+                  "relative decrease of the best value that counts as an improvement, >= 0");
+  restart_shrink = reader.real("restart_shrink", restart_shrink,
+                               "interval width factor at a restart, in (0, 1]; centred on the "
+                               "best design and clipped to the box");
+  min_width = reader.real("min_width", min_width,
+                          "floor of an interval's width at restarts, relative to the original "
+                          "width, in [0, 1]");
+}
+
+void GaOptions::validate() const {
+  if (population < 2) refuse("population", std::to_string(population), "at least 2");
+  if (!(crossover_probability >= 0.0 && crossover_probability <= 1.0))
+    refuse("crossover_probability", format_real(crossover_probability), "a number in [0, 1]");
+  if (!(mutation_probability >= 0.0 && mutation_probability <= 1.0))
+    refuse("mutation_probability", format_real(mutation_probability), "a number in [0, 1]");
+  if (bits < 0 || bits > ga::kMaxBits)
+    refuse("bits", std::to_string(bits),
+           "a whole number in [0, " + std::to_string(ga::kMaxBits) + "] (0: from tolerance)");
+  if (!(tolerance > 0.0 && tolerance < 1.0))
+    refuse("tolerance", format_real(tolerance), "a number in (0, 1)");
+  if (coding != "gray" && coding != "binary")
+    refuse("coding", "'" + coding + "'", "'gray' or 'binary'");
+  if (selection != "tournament" && selection != "roulette")
+    refuse("selection", "'" + selection + "'", "'tournament' or 'roulette'");
+  if (tournament_size < 1 || tournament_size > population)
+    refuse("tournament_size", std::to_string(tournament_size),
+           "a whole number in [1, population = " + std::to_string(population) + "]");
+  if (elites < 0 || elites >= population)
+    refuse("elites", std::to_string(elites),
+           "a whole number in [0, population - 1 = " + std::to_string(population - 1) + "]");
+  if (stagnation_generations < 1)
+    refuse("stagnation_generations", std::to_string(stagnation_generations), "at least 1");
+  if (!(stagnation_tolerance >= 0.0 && stagnation_tolerance < 1.0))
+    refuse("stagnation_tolerance", format_real(stagnation_tolerance), "a number in [0, 1)");
+  if (!(restart_shrink > 0.0 && restart_shrink <= 1.0))
+    refuse("restart_shrink", format_real(restart_shrink), "a number in (0, 1]");
+  if (!(min_width >= 0.0 && min_width <= 1.0))
+    refuse("min_width", format_real(min_width), "a number in [0, 1]");
+}
+
+GeneticAlgorithm::GeneticAlgorithm(const Options& options)
+    : Solver("ga", options_map(options)), options_(options) {
+  options_.validate();
+}
+
+std::string GeneticAlgorithm::minimize(Evaluator& evaluator, std::uint64_t seed) const {
+  Run(options_, evaluator, seed).run();
+}
+
+}  // namespace gfo

@@ -1,0 +1,141 @@
+// The binary-coded genetic algorithm of the paper's program GOOD (Segla, Kalker-Kalkman, Schwab
+// 1998, Sections 3.1-3.2), with the user's interactive restarts replaced by a fixed rule.
+//
+// Coding (Section 3.2, equation 19). Variable j with search interval [lo, hi] of width
+// si = hi - lo is coded in nb bits: either nb = `bits`, or, with bits = 0, nb = ceil(log2(si /
+// tol)) for the tolerance tol = `tolerance` * si (equation 19, tol = si / 2^nb, solved for nb),
+// capped to [1, kMaxBits]. A code c in [0, 2^nb - 1] decodes to lo + c * si / (2^nb - 1): the
+// 2^nb grid points include both ends of the interval, so the decoded design is always inside
+// the closed box and the bounds themselves can be reached. Encoding rounds to the nearest grid
+// point, so |decode(encode(x)) - x| <= si / (2 (2^nb - 1)) <= si / 2^nb = tol for nb >= 1.
+// The grid index is written either in plain binary, as the paper describes, or (`coding` =
+// "gray", the default) in the reflected Gray code, where neighbouring grid points differ in one
+// bit: plain binary has "Hamming cliffs" (index 2^k - 1 to 2^k flips k + 1 bits), which
+// on the robot problem left the search stuck far more often (see GaOptions::coding). Bit nb - 1
+// is the first bit of the variable's string.
+//
+// One generation. The best `elites` designs pass unchanged (and are not evaluated again). The
+// rest of the population are children: two parents are chosen with a preference for better
+// designs (tournament: the best of `tournament_size` drawn with replacement; roulette: drawn with
+// probability proportional to linear rank weights, N for the best of N down to 1 for the worst,
+// because raw fitness cannot be used when minimising values of any sign); for each variable,
+// with probability `crossover_probability`, the two parents' bit strings are cut at one point
+// drawn uniformly from 1..nb-1 and their tails exchanged (for nb = 1 the bit is exchanged),
+// giving two children; then every bit of every child flips with probability
+// `mutation_probability`. The children are evaluated together in one Evaluator::evaluate_batch.
+//
+// Restarts (Section 3.1: GOOD's user "is able to start complete new populations in intervals
+// where optima can be expected", which avoids premature convergence). When the best value found
+// has not improved by more than `stagnation_tolerance` (relative) for `stagnation_generations`
+// generations, every interval is reduced by reduce_interval() (mc_reduce.hpp): width times
+// `restart_shrink` (never below `min_width` times the original width), centred on the best
+// design found and clipped to the box; the coding is derived again on the new intervals (so in
+// tolerance mode each restart refines the resolution), and a complete new random population is
+// drawn in them, with the best design found inserted as an elite. A restart that finds nothing
+// better than what its intervals were centred on means the zoom was in the wrong place: the next
+// restart then draws an independent population in the whole original box, without the elite
+// (which would take it over within a few generations and lead it back to the same basin); the
+// best design found is kept by the solver and is the centre of the next zoom if nothing better
+// turns up. After that the zooming starts again.
+//
+// The solver never stops by itself: the evaluator's budget, target or time limit ends the run.
+// No allocation happens in the generation loop; all randomness comes from one gfo::Rng.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "solvers/random.hpp"
+#include "solvers/solver.hpp"
+
+namespace gfo {
+
+struct GaOptions {
+  long long population = 100;             // designs per generation (the paper's "f.i. 100 robots")
+  double crossover_probability = 0.9;     // per variable, in [0, 1]
+  double mutation_probability = 0.01;     // per bit, in [0, 1]
+  long long bits = 0;                     // bits per variable; 0: derive from `tolerance` (eq. 19)
+  std::string coding = "gray";            // "gray" or "binary" (the paper's, with Hamming cliffs)
+  double tolerance = 1e-4;                // relative to each current interval, used when bits = 0
+  std::string selection = "tournament";   // "tournament" or "roulette" (linear rank weights)
+  long long tournament_size = 2;          // designs compared per tournament
+  long long elites = 1;                   // best designs passed unchanged to the next generation
+  long long stagnation_generations = 30;  // generations without improvement before a restart
+  double stagnation_tolerance = 1e-6;     // relative improvement of the best that counts as one
+  double restart_shrink = 0.5;            // interval width factor at a restart, in (0, 1]
+  double min_width = 1e-9;                // floor of an interval's width, relative to the original
+
+  void read(ParameterReader& reader);
+  // Throws std::invalid_argument naming the bad field and value.
+  void validate() const;
+};
+
+class GeneticAlgorithm final : public Solver {
+ public:
+  using Options = GaOptions;
+  explicit GeneticAlgorithm(const Options& options = {});
+  std::string minimize(Evaluator& evaluator, std::uint64_t seed) const override;
+
+ private:
+  Options options_;
+};
+
+// The coding and the operators, exposed so that tests can check them one by one.
+namespace ga {
+
+inline constexpr int kMaxBits = 52;  // a double's mantissa: finer grids decode to the same values
+
+// Equation (19) solved for nb: the least nb with si / 2^nb <= tol, capped to [1, kMaxBits].
+// Requires tol > 0; an empty interval (si = 0) gets 1 bit.
+int bits_for_tolerance(double interval_width, double tol);
+
+// The coding of one variable on [lower, upper] in `bits` bits (see the header comment).
+struct Coding {
+  double lower = 0.0;
+  double upper = 0.0;
+  int bits = 1;
+  bool gray = false;  // codes are Gray codes of the grid index
+  double step = 0.0;  // (upper - lower) / (2^bits - 1), the distance between grid points
+  std::uint64_t max_code() const { return (std::uint64_t{1} << bits) - 1; }
+};
+
+Coding make_coding(double lower, double upper, int bits);
+
+// Reflected Gray code and its inverse.
+std::uint64_t to_gray(std::uint64_t binary);
+std::uint64_t from_gray(std::uint64_t gray);
+
+// The code of the nearest grid point to x (clamped to the interval first).
+std::uint64_t encode(const Coding& coding, double x);
+// lower + c * step for the grid index c of `code`, never above upper. Requires code <=
+// coding.max_code().
+double decode(const Coding& coding, std::uint64_t code);
+
+// Single-point crossover of two `bits`-bit strings: the first `cut` bits (the high ones) stay,
+// the other bits - cut (the tail) are exchanged. Requires 0 <= cut <= bits.
+void crossover(std::uint64_t parent_a, std::uint64_t parent_b, int bits, int cut,
+               std::uint64_t& child_a, std::uint64_t& child_b);
+
+// Flips each bit of a run of codes independently with a fixed probability. The codes are read
+// as one long bit string, variable after variable (codes[i] has bits[i % bits.size()] bits), and
+// the distance to the next flipped bit is drawn from the geometric distribution, so the cost is
+// one logarithm per flip rather than one random draw per bit. The distance left over carries
+// from one call to the next, so splitting a string into calls changes nothing.
+class BitMutation {
+ public:
+  explicit BitMutation(double probability);
+  void apply(std::span<std::uint64_t> codes, std::span<const int> bits, Rng& rng);
+
+ private:
+  std::uint64_t next_gap(Rng& rng) const;
+
+  double probability_;
+  double log_keep_;        // log(1 - probability)
+  std::uint64_t gap_ = 0;  // bits to leave before the next flip
+  bool gap_drawn_ = false;
+};
+
+}  // namespace ga
+
+}  // namespace gfo
