@@ -174,6 +174,34 @@ TEST(CompareCommand, ExitStatus) {
   EXPECT_EQ(run(base + " " + (dir / "again.json").string()), 0);
   EXPECT_EQ(run(base + " " + (dir / "poor.json").string() + " --format json"), 1);
   EXPECT_EQ(run(base + " " + (dir / "missing.json").string()), 2);
+  campaign::ResultSet other_budget = sets().again;
+  other_budget.campaign.budget = 5000;
+  campaign::save_results_atomically(other_budget, dir / "budget.json");
+  EXPECT_EQ(run(base + " " + (dir / "budget.json").string()), 2);
+  std::filesystem::remove_all(dir);
+}
+
+// report and history through the command line, on the same files.
+TEST(CompareCommand, ReportAndHistoryRun) {
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("gfo-commands-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::create_directories(dir / "base");
+  campaign::save_results_atomically(sets().base, dir / "base" / "results.json");
+  campaign::save_results_atomically(sets().poor, dir / "poor.json");
+  const auto run = [&](const std::string& arguments) {
+    const std::string command =
+        std::string(GFOBENCH_PATH) + " " + arguments + " > " + (dir / "out.txt").string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  EXPECT_EQ(run("report " + (dir / "base").string()), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "base" / "report" / "index.html"));
+  EXPECT_EQ(run("history " + (dir / "base").string() + " " + (dir / "poor.json").string() +
+                " --solver uniform --plot " + (dir / "history.png").string()),
+            0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "history.png"));
+  EXPECT_EQ(run("history " + (dir / "poor.json").string() + " --metric mean"), 2);
   std::filesystem::remove_all(dir);
 }
 #endif
