@@ -27,15 +27,46 @@ nlohmann::json journal_header(const CampaignSpec& spec) {
   return {{"journal", kJournalFormat}, {"campaign", identity_json(spec)}};
 }
 
-std::string differences(const nlohmann::json& journal, const nlohmann::json& current) {
-  std::string keys;
-  for (const auto& [key, value] : current.items()) {
-    if (!journal.contains(key) || journal.at(key) != value)
-      keys += (keys.empty() ? "" : ", ") + key;
+std::string short_text(const nlohmann::json& value) {
+  if (value.is_null()) return "absent";
+  std::string text = value.dump();
+  return text.size() > 40 ? text.substr(0, 37) + "..." : text;
+}
+
+// Up to three paths where the journal's campaign and this one differ, with both values.
+void find_differences(const nlohmann::json& journal, const nlohmann::json& current,
+                      const std::string& path, std::vector<std::string>& found) {
+  if (found.size() >= 3 || journal == current) return;
+  const auto prefix = path.empty() ? path : path + ".";
+  if (journal.is_object() && current.is_object()) {
+    for (const auto& [key, value] : current.items())
+      find_differences(journal.contains(key) ? journal.at(key) : nlohmann::json(), value,
+                       prefix + key, found);
+    for (const auto& [key, value] : journal.items())
+      if (!current.contains(key)) find_differences(value, nlohmann::json(), prefix + key, found);
+    return;
   }
-  for (const auto& [key, value] : journal.items())
-    if (!current.contains(key)) keys += (keys.empty() ? "" : ", ") + key;
-  return keys.empty() ? "its header" : keys;
+  if (journal.is_array() && current.is_array() && journal.size() == current.size()) {
+    for (std::size_t i = 0; i < current.size(); ++i) {
+      // Solvers are named by label rather than by position.
+      const bool labelled = current[i].is_object() && current[i].contains("label");
+      const std::string item =
+          labelled ? current[i].at("label").get<std::string>() : std::to_string(i);
+      find_differences(journal[i], current[i], path + "[" + item + "]", found);
+    }
+    return;
+  }
+  found.push_back(path + " (journal: " + short_text(journal) + ", now: " + short_text(current) +
+                  ")");
+}
+
+std::string differences(const nlohmann::json& journal, const nlohmann::json& current) {
+  std::vector<std::string> found;
+  find_differences(journal, current, "", found);
+  std::string text;
+  for (const auto& difference : found)
+    text += (text.empty() ? "" : "; ") + difference;
+  return text.empty() ? "its header" : text;
 }
 
 struct JournalContents {

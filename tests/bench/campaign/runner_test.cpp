@@ -97,6 +97,21 @@ TEST(Runner, OneAndTwoJobsGiveIdenticalResultsInTheFixedOrder) {
   EXPECT_TRUE(std::filesystem::exists(two.path / "summary.csv"));
 }
 
+TEST(Runner, EveryRegisteredSolverGivesTheSameResultsAtOneAndTwoJobs) {
+  // Solvers share nothing between threads but what they are given (NLopt's random engine is
+  // per thread and seeded per run): the whole registry, at a small budget.
+  CampaignSpec spec = default_campaign();
+  spec.budget = 3000;
+  spec.repetitions = {1, 2};
+  spec.problems = {"robot-apr20-case4"};
+  TempDir one("registry-one"), two("registry-two");
+  const CampaignRun serial = run(spec, one.path, 1);
+  const CampaignRun parallel = run(spec, two.path, 2);
+  ASSERT_TRUE(serial.complete && parallel.complete);
+  EXPECT_EQ(serial.results.trials.size(), 2 * spec.solvers.size());
+  EXPECT_EQ(untimed(serial.results.trials), untimed(parallel.results.trials));
+}
+
 TEST(Runner, EvaluationsToTargetComeFromTheTrace) {
   TempDir out("targets");
   const CampaignRun done = run(small_campaign(), out.path, 2);
