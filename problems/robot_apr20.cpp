@@ -61,6 +61,37 @@ std::vector<double> robot_apr20_table2_design(int case_number) {
   }
 }
 
+EstablishedDesign robot_apr20_established_design(int case_number) {
+  switch (case_number) {
+    case 1:
+      return {{68860.80018617187, 0.3479503076517732, 0.06722549633516577, 0.1861855443956976,
+               -0.34650003321032635, 63299.86227055419, 0.23485088783060598, 0.005726974617572203,
+               0.034729223668929374, 2.978159864208165},
+              "nlopt-isres, budget 1000000, seed 4 (best of crs2, isres and mc-reduce over seeds "
+              "1-5); l01 = l1T and l02 = l2T: zero-free-length springs balance exactly"};
+    case 2:
+      return {{94222.88653690634, 0.2946677880820478, 0.042698844378105644, 0.13822292717681323,
+               -0.29961357031264835, 2175.9549584787937, 0.24559309463292797, -0.01165976927342995,
+               0.045125459466219583, 3.394447949034758},
+              "nlopt-isres, budget 1000000, seed 3 (best of crs2, isres and mc-reduce over seeds "
+              "1-5); l01 = l1T and l02 = l2T: zero-free-length springs balance exactly"};
+    case 3:
+      return {{67341.4950848388, 0.33642114443975824, -0.026957641371833166, 0.18446172683214487,
+               0.14511491318409417, 9625.768364473166, 0.3191487177527942, -0.014708551430577806,
+               0.11865456548516895, 3.2649246088350807},
+              "nlopt-isres, budget 1000000, seed 3 (best of crs2, isres and mc-reduce over seeds "
+              "1-5); l01 = l1T and l02 = l2T: zero-free-length springs balance exactly"};
+    case 4:
+      return {{94185.79435595617, 0.2941040454346795, -0.01633718290983817, 0.14310434175553596,
+               0.11668180891418711},
+              "nlopt-crs2, budget 1000000, seed 2 (best of crs2, isres and mc-reduce over seeds "
+              "1-5; crs2 reached it with 4 seeds of 5)"};
+    default:
+      robot_apr20_case_config(case_number);  // throws
+      return {};
+  }
+}
+
 double robot_apr20_table2_fav(int case_number) {
   robot_apr20_case_config(case_number);  // validates the case
   if (case_number == 1) return 3.15;
@@ -311,6 +342,8 @@ Problem make_robot_apr20(int case_number, ParameterReader& p) {
     problem.upper.insert(problem.upper.end(), {600'000.0, 0.45, 0.04, 0.18, 3.4906});
   }
   problem.lower_bound = 0.0;  // every force vanishes in the ideal balancing (Section 1)
+  // The best known design is the better, under this configuration, of Table 2's and the one
+  // gfobench established for the paper's configuration.
   std::vector<double> table2 = robot_apr20_table2_design(case_number);
   const double published = robot_apr20_table2_fav(case_number);
   problem.best_known = BestKnown{
@@ -318,6 +351,11 @@ Problem make_robot_apr20(int case_number, ParameterReader& p) {
       "Table 2's design evaluated by this model" +
           (std::isnan(published) ? std::string(" (the paper withholds its fav)")
                                  : " (the paper prints fav = " + format_real(published) + " N)")};
+  EstablishedDesign established = robot_apr20_established_design(case_number);
+  const double established_fav = model->average_force(established.design);
+  if (established_fav < problem.best_known->value)
+    problem.best_known =
+        BestKnown{established_fav, std::move(established.design), std::move(established.how_found)};
   problem.objective = [model](std::span<const double> x) { return model->average_force(x); };
   return problem;
 }

@@ -85,6 +85,13 @@ RobotApr20Config robot_apr20_case_config(int case_number);
 std::vector<double> robot_apr20_table2_design(int case_number);
 double robot_apr20_table2_fav(int case_number);
 
+// The best design gfobench has established for a case in the paper's configuration, and how.
+struct EstablishedDesign {
+  std::vector<double> design;
+  std::string how_found;
+};
+EstablishedDesign robot_apr20_established_design(int case_number);
+
 // Force at joint C at one grid point.
 struct GridForce {
   double x_m, y_m;    // position of C

@@ -304,3 +304,42 @@ TEST(RobotApr20, RegistryParametersReachTheModel) {
 
 }  // namespace
 }  // namespace gfo
+
+namespace gfo {
+namespace {
+
+TEST(RobotApr20, EstablishedDesignsLieInTheBoxAndBeatTable2) {
+  for (int case_number = 1; case_number <= 4; ++case_number) {
+    const Problem problem = make_problem("robot-apr20-case" + std::to_string(case_number));
+    const EstablishedDesign established = robot_apr20_established_design(case_number);
+    ASSERT_EQ(established.design.size(), problem.dimension());
+    for (std::size_t i = 0; i < problem.dimension(); ++i) {
+      EXPECT_GE(established.design[i], problem.lower[i]);
+      EXPECT_LE(established.design[i], problem.upper[i]);
+    }
+    ASSERT_TRUE(problem.best_known.has_value());
+    EXPECT_EQ(problem.best_known->x, established.design);
+    EXPECT_LT(problem.best_known->value, problem.objective(robot_apr20_table2_design(case_number)));
+  }
+  // Case 4 below the paper's printed 46.09412 N.
+  EXPECT_LT(make_problem("robot-apr20-case4").best_known->value, 46.09412);
+}
+
+// With l0 = lT a spring is zero-free-length: its force is proportional to its length, the
+// classical condition for exact static balance. Cases 1-3 then reach the paper's ideal of zero
+// force everywhere (Section 1), up to rounding of forces of about 1000 N.
+TEST(RobotApr20, ZeroFreeLengthDesignsBalanceExactly) {
+  for (int case_number = 1; case_number <= 3; ++case_number) {
+    const RobotApr20Config config = robot_apr20_case_config(case_number);
+    const std::vector<double> x = robot_apr20_established_design(case_number).design;
+    EXPECT_NEAR(x[1], std::hypot(x[2], x[3]) + config.tm1_m, 1e-12);                // (15)
+    EXPECT_NEAR(x[6], std::hypot(config.e2_m + x[8], x[7]) + config.tm2_m, 1e-12);  // (16)
+    const auto field = RobotApr20Model(config).force_field(x);
+    for (const auto& f : field)
+      EXPECT_LT(std::hypot(f.fx_n, f.fy_n), 1e-9);
+    EXPECT_LT(reference::robot_apr20_average_force(config, x), 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace gfo
