@@ -1,0 +1,350 @@
+// The ga solver: its coding against equation (19) of the paper, its operators one by one, its
+// restart rule, its options, and whole runs on problems with known optima.
+#include "solvers/ga.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "problems/registry.hpp"
+#include "solvers/mc_reduce.hpp"
+#include "solvers/random.hpp"
+#include "solvers/registry.hpp"
+
+namespace gfo {
+namespace {
+
+// Equation (19): tol = si / 2^nb, so nb = log2(si / tol) for a tolerance that divides si into a
+// power of two intervals, and the next whole number above otherwise.
+TEST(GaCoding, BitsFollowEquation19) {
+  EXPECT_EQ(ga::bits_for_tolerance(1.0, 1.0 / 1024.0), 10);  // the paper's 1024 intervals
+  EXPECT_EQ(ga::bits_for_tolerance(4e6, 4e6 / 1024.0), 10);
+  EXPECT_EQ(ga::bits_for_tolerance(1.0, 1.0 / 1000.0), 10);  // 2^9 < 1000 <= 2^10
+  EXPECT_EQ(ga::bits_for_tolerance(1.0, 1.0 / 1025.0), 11);
+  EXPECT_EQ(ga::bits_for_tolerance(0.25, 0.001), 8);  // 250 intervals: 2^8 = 256
+  EXPECT_EQ(ga::bits_for_tolerance(1.0, 0.9), 1);     // at least one bit
+  EXPECT_EQ(ga::bits_for_tolerance(1.0, 1e-300), ga::kMaxBits);
+}
+
+// For random values, in both modes, decode(encode(x)) is in the interval and within the
+// tolerance tol = si / 2^nb of equation (19).
+TEST(GaCoding, RoundTripsWithinTheToleranceOfEquation19) {
+  Rng rng(7);
+  struct Case {
+    double lower, upper;
+    int bits;
+  };
+  const double relative_tolerances[] = {1e-2, 1e-4, 1.0 / 1024.0, 1e-7};
+  std::vector<Case> cases;
+  for (const int bits : {1, 2, 5, 10, 17, 30, 52})
+    cases.push_back({-0.3491, 0.3491, bits});
+  for (const double tol : relative_tolerances)
+    cases.push_back({0.0, 4e6, ga::bits_for_tolerance(4e6, tol * 4e6)});
+  for (const auto& c : cases) {
+    for (const bool gray : {false, true}) {
+      ga::Coding coding = ga::make_coding(c.lower, c.upper, c.bits);
+      coding.gray = gray;
+      // (19), plus the rounding of the double arithmetic, which matters only near 52 bits.
+      const double tol = (c.upper - c.lower) / std::ldexp(1.0, c.bits) +
+                         4 * std::numeric_limits<double>::epsilon() *
+                             std::max(std::abs(c.lower), std::abs(c.upper));
+      for (int i = 0; i < 2000; ++i) {
+        const double x = rng.uniform(c.lower, c.upper);
+        const std::uint64_t code = ga::encode(coding, x);
+        ASSERT_LE(code, coding.max_code());
+        const double back = ga::decode(coding, code);
+        ASSERT_GE(back, c.lower);
+        ASSERT_LE(back, c.upper);
+        ASSERT_LE(std::abs(back - x), tol) << "bits " << c.bits << " x " << x;
+      }
+      // Both ends of the closed interval are grid points.
+      EXPECT_EQ(ga::decode(coding, ga::encode(coding, c.lower)), c.lower);
+      EXPECT_EQ(ga::decode(coding, ga::encode(coding, c.upper)), c.upper);
+    }
+  }
+}
+
+TEST(GaCoding, ToleranceModeGivesTheBitsOfEquation19) {
+  GaOptions options;
+  options.bits = 0;
+  options.tolerance = 1.0 / 1000.0;
+  options.validate();
+  // The solver codes each variable with bits_for_tolerance(si, tolerance * si), i.e. 10 bits
+  // here; its grid on [0, 1] then has steps 1 / 1023 and every value round-trips within 1/1024.
+  const int bits = ga::bits_for_tolerance(1.0, options.tolerance);
+  EXPECT_EQ(bits, 10);
+  const ga::Coding coding = ga::make_coding(0.0, 1.0, bits);
+  EXPECT_DOUBLE_EQ(coding.step, 1.0 / 1023.0);
+  EXPECT_LE(coding.step / 2, options.tolerance);
+}
+
+TEST(GaCoding, GrayCodeNeighboursDifferInOneBit) {
+  for (std::uint64_t i = 0; i < 4096; ++i) {
+    EXPECT_EQ(ga::from_gray(ga::to_gray(i)), i);
+    EXPECT_EQ(std::popcount(ga::to_gray(i) ^ ga::to_gray(i + 1)), 1);
+  }
+}
+
+TEST(GaCrossover, ExchangesTheTailsAtTheCut) {
+  // 10-bit strings a = 1111100000, b = 0101010101, cut after 3 bits: the children keep their
+  // first 3 bits and take the other's last 7.
+  const std::uint64_t a = 0b1111100000, b = 0b0101010101;
+  std::uint64_t child_a = 0, child_b = 0;
+  ga::crossover(a, b, 10, 3, child_a, child_b);
+  EXPECT_EQ(child_a, 0b1111010101u);
+  EXPECT_EQ(child_b, 0b0101100000u);
+  ga::crossover(a, b, 10, 10, child_a, child_b);  // nothing after the cut
+  EXPECT_EQ(child_a, a);
+  EXPECT_EQ(child_b, b);
+  ga::crossover(a, b, 10, 0, child_a, child_b);  // everything after the cut
+  EXPECT_EQ(child_a, b);
+  EXPECT_EQ(child_b, a);
+}
+
+TEST(GaCrossover, PreservesTheBitsAtEveryPosition) {
+  Rng rng(11);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int bits = 1 + static_cast<int>(rng.below(52));
+    const std::uint64_t mask = (std::uint64_t{1} << bits) - 1;
+    const std::uint64_t a = rng() & mask, b = rng() & mask;
+    const int cut = static_cast<int>(rng.below(static_cast<std::uint64_t>(bits) + 1));
+    std::uint64_t child_a = 0, child_b = 0;
+    ga::crossover(a, b, bits, cut, child_a, child_b);
+    ASSERT_EQ(child_a & ~mask, 0u);
+    ASSERT_EQ(child_b & ~mask, 0u);
+    for (int k = 0; k < bits; ++k) {
+      const auto bit = [k](std::uint64_t v) { return (v >> k) & 1; };
+      ASSERT_EQ(bit(a) + bit(b), bit(child_a) + bit(child_b)) << "position " << k;
+      // Above the cut (the first `cut` bits) each child keeps its own parent's bit.
+      if (k >= bits - cut) ASSERT_EQ(bit(child_a), bit(a));
+      if (k < bits - cut) ASSERT_EQ(bit(child_a), bit(b));
+    }
+  }
+}
+
+// Bits flipped in N = 1,000,000 bits at p: binomial with mean N p and standard deviation
+// sqrt(N p (1 - p)); the bound of 8 standard deviations fails by chance with probability below
+// 1e-14, and a wrong rate (for instance p/2 or 2p) is dozens of deviations away.
+TEST(GaMutation, FlipsBitsWithTheGivenProbability) {
+  const std::vector<int> bits = {7, 13, 1, 52, 27};  // 100 bits per row of codes
+  for (const double p : {0.001, 0.01, 0.2, 0.5}) {
+    Rng rng(3);
+    ga::BitMutation mutation(p);
+    std::vector<std::uint64_t> codes(5 * 10000, 0);  // 10000 rows: a million bits
+    // Applied in several calls, as the solver does generation after generation.
+    for (std::size_t row = 0; row < 10000; row += 100)
+      mutation.apply(std::span(codes).subspan(row * 5, 500), bits, rng);
+    double flipped = 0.0;
+    std::vector<double> per_variable(5, 0.0);
+    for (std::size_t i = 0; i < codes.size(); ++i) {
+      ASSERT_EQ(codes[i] >> bits[i % 5], 0u) << "a bit outside the variable's string flipped";
+      per_variable[i % 5] += std::popcount(codes[i]);
+      flipped += std::popcount(codes[i]);
+    }
+    const double n = 1e6;
+    EXPECT_NEAR(flipped, n * p, 8.0 * std::sqrt(n * p * (1 - p))) << "p = " << p;
+    for (std::size_t j = 0; j < 5; ++j) {
+      const double nj = 10000.0 * bits[j];
+      EXPECT_NEAR(per_variable[j], nj * p, 8.0 * std::sqrt(nj * p * (1 - p)) + 1.0)
+          << "p = " << p << " variable " << j;
+    }
+  }
+}
+
+TEST(GaMutation, ZeroAndOneAreExact) {
+  Rng rng(5);
+  const std::vector<int> bits = {3, 8};
+  std::vector<std::uint64_t> codes(200, 0);
+  ga::BitMutation(0.0).apply(codes, bits, rng);
+  for (const auto c : codes)
+    EXPECT_EQ(c, 0u);
+  ga::BitMutation(1.0).apply(codes, bits, rng);
+  for (std::size_t i = 0; i < codes.size(); ++i)
+    EXPECT_EQ(codes[i], (std::uint64_t{1} << bits[i % 2]) - 1);
+}
+
+// The restart rule: width times the factor, centred on the best, clipped to the box, with the
+// floor; worked by hand.
+TEST(GaRestart, ShrinksTheIntervalsAsDocumented) {
+  double lo = 0.0, hi = 0.0;
+  reduce_interval(0.0, 10.0, 4.0, 0.5, 0.0, 0.0, 10.0, lo, hi);  // width 5 around 4
+  EXPECT_DOUBLE_EQ(lo, 1.5);
+  EXPECT_DOUBLE_EQ(hi, 6.5);
+  reduce_interval(1.5, 6.5, 1.6, 0.5, 0.0, 0.0, 10.0, lo, hi);  // width 2.5 around 1.6
+  EXPECT_DOUBLE_EQ(lo, 0.35);
+  EXPECT_DOUBLE_EQ(hi, 2.85);
+  reduce_interval(0.0, 10.0, 9.0, 0.5, 0.0, 0.0, 10.0, lo, hi);  // clipped at the upper bound
+  EXPECT_DOUBLE_EQ(lo, 6.5);
+  EXPECT_DOUBLE_EQ(hi, 10.0);
+  reduce_interval(3.0, 3.2, 3.1, 0.5, 1.0, 0.0, 10.0, lo, hi);  // the floor width 1 wins
+  EXPECT_DOUBLE_EQ(lo, 2.6);
+  EXPECT_DOUBLE_EQ(hi, 3.6);
+}
+
+// On a problem whose value only depends on how close x is to a point c, the restarts zoom in:
+// the points evaluated after the first restart lie in the box shrunk around the best design.
+TEST(GaRestart, NewPopulationIsDrawnInTheShrunkIntervals) {
+  Problem problem;
+  problem.id = "plateau";
+  problem.variables = plain_variables(2);
+  problem.lower = {0.0, 0.0};
+  problem.upper = {1.0, 1.0};
+  // Flat (no improvement possible) except for one first best point: the GA stagnates at once.
+  problem.objective = [](std::span<const double>) { return 1.0; };
+  GaOptions options;
+  options.population = 20;
+  options.stagnation_generations = 2;
+  options.restart_shrink = 0.5;
+  const GeneticAlgorithm ga(options);
+  RunOptions run;
+  run.budget = 20 + 2 * 19 + 19;  // first population, two stagnant generations, one restart
+  run.record_points = run.budget;
+  const RunResult result = solve(problem, ga, run);
+  ASSERT_EQ(result.sampled_points.size(), run.budget);
+  // With every value equal, the best design is the first point evaluated.
+  const auto& best = result.sampled_points[0];
+  for (std::size_t i = 20 + 2 * 19; i < run.budget; ++i) {
+    const auto& x = result.sampled_points[i];
+    for (std::size_t j = 0; j < 2; ++j) {
+      EXPECT_GE(x[j], std::max(0.0, best[j] - 0.25) - 1e-12) << "point " << i;
+      EXPECT_LE(x[j], std::min(1.0, best[j] + 0.25) + 1e-12) << "point " << i;
+    }
+  }
+}
+
+void expect_refused(const std::string& name, const std::string& value) {
+  try {
+    make_solver("ga", {{name, value}});
+    ADD_FAILURE() << name << "=" << value << " was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find(name), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(value), std::string::npos) << error.what();
+  }
+}
+
+TEST(GaOptions, DefaultsAreValid) {
+  EXPECT_NO_THROW(GaOptions{}.validate());
+  EXPECT_NO_THROW(make_solver("ga"));
+}
+
+TEST(GaOptions, EachBadOptionIsRefusedByName) {
+  expect_refused("population", "1");
+  expect_refused("crossover_probability", "1.5");
+  expect_refused("crossover_probability", "-0.1");
+  expect_refused("mutation_probability", "2");
+  expect_refused("bits", "53");
+  expect_refused("bits", "-1");
+  expect_refused("tolerance", "0");
+  expect_refused("tolerance", "1");
+  expect_refused("coding", "decimal");
+  expect_refused("selection", "best");
+  expect_refused("tournament_size", "0");
+  expect_refused("tournament_size", "101");  // more than the population
+  expect_refused("elites", "100");           // the whole population
+  expect_refused("elites", "-1");
+  expect_refused("stagnation_generations", "0");
+  expect_refused("stagnation_tolerance", "-1");
+  expect_refused("restart_shrink", "0");
+  expect_refused("restart_shrink", "1.5");
+  expect_refused("min_width", "2");
+}
+
+TEST(GaOptions, ValidateNamesTheField) {
+  GaOptions options;
+  options.elites = 7;
+  options.population = 5;
+  try {
+    options.validate();
+    ADD_FAILURE() << "elites >= population accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("elites"), std::string::npos) << error.what();
+  }
+}
+
+RunResult run(const std::string& problem_id, const ParameterMap& options, std::uint64_t budget,
+              std::uint64_t seed) {
+  const Problem problem = make_problem(problem_id);
+  const auto solver = make_solver("ga", options);
+  RunOptions run_options;
+  run_options.budget = budget;
+  run_options.seed = seed;
+  return solve(problem, *solver, run_options);
+}
+
+TEST(GaRuns, FindsTheMinimumOfSphere2) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const RunResult result = run("sphere-2", {}, 5000, seed);
+    EXPECT_LT(result.best_f, 1e-6) << "seed " << seed;  // f(0) = 0
+  }
+}
+
+TEST(GaRuns, FindsAMinimumOfBranin) {
+  const double minimum = 5.0 / (4.0 * std::numbers::pi);  // 0.397887 (Surjanovic & Bingham)
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    for (const std::string selection : {"tournament", "roulette"}) {
+      const RunResult result = run("branin", {{"selection", selection}}, 5000, seed);
+      EXPECT_LT(result.best_f - minimum, 1e-4) << "seed " << seed << " " << selection;
+    }
+  }
+}
+
+TEST(GaRuns, FindsTheMinimumWithPlainBinaryAndGivenBits) {
+  const RunResult result = run("sphere-2", {{"coding", "binary"}, {"bits", "20"}}, 5000, 1);
+  EXPECT_LT(result.best_f, 1e-6);
+}
+
+void expect_identical(const RunResult& a, const RunResult& b) {
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(a.best_f, b.best_f);
+  EXPECT_EQ(a.best_x, b.best_x);
+  ASSERT_EQ(a.trace.size(), b.trace.size());
+  for (std::size_t i = 0; i < a.trace.size(); ++i) {
+    EXPECT_EQ(a.trace[i].evaluation, b.trace[i].evaluation);
+    EXPECT_EQ(a.trace[i].best_f, b.trace[i].best_f);
+  }
+}
+
+TEST(GaRuns, SameSeedSameRunOtherSeedOtherRun) {
+  for (const std::string selection : {"tournament", "roulette"}) {
+    const ParameterMap options = {{"selection", selection}, {"stagnation_generations", "5"}};
+    const RunResult a = run("branin", options, 3000, 42);
+    const RunResult b = run("branin", options, 3000, 42);
+    expect_identical(a, b);
+    const RunResult c = run("branin", options, 3000, 43);
+    EXPECT_NE(a.best_x, c.best_x);
+  }
+}
+
+TEST(GaRuns, TinyBudgetsEndCleanly) {
+  for (const std::uint64_t budget : {1, 10, 150}) {
+    const RunResult result = run("branin", {}, budget, 1);
+    EXPECT_EQ(result.termination, Termination::budget_exhausted) << result.message;
+    EXPECT_EQ(result.evaluations, budget);
+    EXPECT_FALSE(result.best_x.empty());
+  }
+}
+
+// A problem that is not defined (NaN) on most of the box: the GA keeps going on the rest.
+TEST(GaRuns, SurvivesUndefinedValues) {
+  Problem problem;
+  problem.id = "half-defined";
+  problem.variables = plain_variables(2);
+  problem.lower = {-1.0, -1.0};
+  problem.upper = {1.0, 1.0};
+  problem.objective = [](std::span<const double> x) {
+    return x[0] < 0.5 ? std::nan("") : (x[0] - 0.75) * (x[0] - 0.75) + x[1] * x[1];
+  };
+  const GeneticAlgorithm ga;
+  RunOptions options;
+  options.budget = 5000;
+  const RunResult result = solve(problem, ga, options);
+  EXPECT_EQ(result.termination, Termination::budget_exhausted) << result.message;
+  EXPECT_LT(result.best_f, 1e-6);
+}
+
+}  // namespace
+}  // namespace gfo
