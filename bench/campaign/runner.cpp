@@ -102,7 +102,8 @@ JournalContents read_journal(const std::filesystem::path& path, const nlohmann::
                                ": not valid JSON; delete the journal to start over");
     }
     if (!contents.has_header) {
-      if (!json.contains("journal") || json.at("journal") != kJournalFormat)
+      if (!json.is_object() || !json.contains("journal") || json.at("journal") != kJournalFormat ||
+          !json.contains("campaign"))
         throw std::runtime_error(path.string() + ": the first line is not a " +
                                  std::string(kJournalFormat) +
                                  " header; expected a journal written by 'gfobench run'");
