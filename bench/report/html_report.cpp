@@ -158,7 +158,8 @@ std::string convergence_plot(Plotter& plotter, const Layout& layout, const std::
     data << "\n\n";
   }
   std::string script =
-      "set logscale x\nset grid\nset key outside right top\n"
+      std::string("set logscale x\nset grid\nset key outside right top\n") +
+      "set xrange [1:" + std::to_string(std::max<std::uint64_t>(budget, 2)) + "]\n" +
       "set xlabel 'evaluations'\nset ylabel " +
       gnuplot_string(all_positive ? "best value so far (log scale)" : "best value so far") +
       "\nset title " + gnuplot_string(problem + ": median and quartiles of the best value") + "\n";
@@ -209,7 +210,8 @@ std::string ecdf_plot(Plotter& plotter, const Layout& layout,
   }
   if (labels.empty()) return "";
   std::string script =
-      "set logscale x\nset grid\nset key outside right top\nset yrange [0:1.02]\n"
+      std::string("set logscale x\nset grid\nset key outside right top\nset yrange [0:1.02]\n") +
+      "set xrange [1:" + std::to_string(std::max<std::uint64_t>(budget, 2)) + "]\n" +
       "set xlabel 'evaluations'\nset ylabel 'share of (trial, target) pairs solved'\nset title " +
       gnuplot_string(title) + "\nplot ";
   for (std::size_t i = 0; i < labels.size(); ++i)
