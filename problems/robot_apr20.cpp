@@ -279,7 +279,7 @@ std::vector<GridForce> RobotApr20Model::force_field(std::span<const double> desi
   return field;
 }
 
-Problem make_robot_apr20(int case_number, ParameterReader& p) {
+RobotApr20Config read_robot_apr20_config(int case_number, ParameterReader& p) {
   RobotApr20Config c = robot_apr20_case_config(case_number);
   const int grid = static_cast<int>(p.integer(
       "grid", 19, "grid points per side of the working area (19: the paper's 1 cm)", 1, 2000));
@@ -318,7 +318,35 @@ Problem make_robot_apr20(int case_number, ParameterReader& p) {
   length("x_max", c.x_max_m, "working area, largest x of C");
   length("y_min", c.y_min_m, "working area, smallest y of C");
   length("y_max", c.y_max_m, "working area, largest y of C");
+  return c;
+}
 
+std::optional<int> robot_apr20_case_of(std::string_view problem_id) {
+  const std::string_view base = problem_id.substr(0, problem_id.find(':'));
+  constexpr std::string_view prefix = "robot-apr20-case";
+  if (base.size() != prefix.size() + 1 || !base.starts_with(prefix)) return std::nullopt;
+  const char digit = base.back();
+  if (digit < '1' || digit > '4') return std::nullopt;
+  return digit - '0';
+}
+
+RobotApr20Config robot_apr20_config_of(std::string_view problem_id) {
+  const auto case_number = robot_apr20_case_of(problem_id);
+  if (!case_number)
+    throw std::invalid_argument("'" + std::string(problem_id) +
+                                "' is not a robot problem; expected robot-apr20-case1..4");
+  const auto colon = problem_id.find(':');
+  ParameterReader reader(colon == std::string_view::npos
+                             ? ParameterMap{}
+                             : parse_parameter_list(problem_id.substr(colon + 1)),
+                         "problem '" + std::string(problem_id.substr(0, colon)) + "'");
+  RobotApr20Config config = read_robot_apr20_config(*case_number, reader);
+  reader.finish();
+  return config;
+}
+
+Problem make_robot_apr20(int case_number, ParameterReader& p) {
+  const RobotApr20Config c = read_robot_apr20_config(case_number, p);
   auto model = std::make_shared<const RobotApr20Model>(c);
 
   Problem problem;

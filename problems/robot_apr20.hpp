@@ -31,8 +31,10 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "problems/parameters.hpp"
@@ -134,8 +136,18 @@ class RobotApr20Model {
   Grid grid_;
 };
 
-// The registry's factory: case 1..4, with the parameters documented by
-// `gfobench describe robot-apr20-case1` (grid, arctan and every specified value).
+// The configuration of case 1..4 with the parameters documented by
+// `gfobench describe robot-apr20-case1` (grid, arctan and every specified value) applied.
+RobotApr20Config read_robot_apr20_config(int case_number, ParameterReader& parameters);
+
+// The registry's factory: the problem of read_robot_apr20_config's configuration.
 Problem make_robot_apr20(int case_number, ParameterReader& parameters);
+
+// 1..4 for ids robot-apr20-case1..4 (with or without parameters after ':'), nullopt otherwise.
+std::optional<int> robot_apr20_case_of(std::string_view problem_id);
+
+// The configuration behind a robot problem id, so that RobotApr20Model(config) evaluates what
+// make_problem(id) does. Throws std::invalid_argument for another id or a bad parameter.
+RobotApr20Config robot_apr20_config_of(std::string_view problem_id);
 
 }  // namespace gfo

@@ -5,7 +5,6 @@ add_library(gfo_report
   history.cpp
   html_report.cpp
   mann_whitney.cpp
-  robot_config.cpp
   trial_statistics.cpp
 )
 add_library(gfo::report ALIAS gfo_report)

@@ -12,9 +12,9 @@
 #include <stdexcept>
 
 #include "bench/report/gnuplot.hpp"
-#include "bench/report/robot_config.hpp"
 #include "bench/report/trial_statistics.hpp"
 #include "problems/registry.hpp"
+#include "problems/robot_apr20.hpp"
 
 namespace gfo::report {
 
