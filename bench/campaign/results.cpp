@@ -145,7 +145,15 @@ void write_file_atomically(const std::filesystem::path& file, std::string_view c
 }
 
 void save_results_atomically(const ResultSet& results, const std::filesystem::path& file) {
-  write_file_atomically(file, to_json(results).dump(1) + "\n");
+  // Indented at the top, one line per trial: half the size of a fully indented file, and a
+  // baseline's diff in git shows which trials changed.
+  std::string text = "{\n\"format\": " + nlohmann::json(kResultsFormat).dump() + ",\n";
+  text += "\"machine\": " + results.machine.dump(1) + ",\n";
+  text += "\"campaign\": " + to_json(results.campaign).dump(1) + ",\n\"trials\": [";
+  for (std::size_t i = 0; i < results.trials.size(); ++i)
+    text += (i == 0 ? "\n" : ",\n") + to_json(results.trials[i]).dump();
+  text += "\n]\n}\n";
+  write_file_atomically(file, text);
 }
 
 }  // namespace gfo::campaign

@@ -266,10 +266,21 @@ targets = [500, 100]
   ASSERT_GT(pid, 0);
   const auto journal = out / "journal.jsonl";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (line_count(journal) < 3 && std::chrono::steady_clock::now() < deadline)
+  int status = 0;
+  bool ended = false;
+  while (line_count(journal) < 3 && std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      ended = true;
+      break;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  kill(pid, SIGKILL);
-  const int status = wait_for(pid);
+  }
+  if (!ended) {
+    kill(pid, SIGKILL);
+    status = wait_for(pid);
+  }
+  ASSERT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 127)
+      << "could not start " << GFOBENCH_BINARY;
   ASSERT_TRUE(WIFSIGNALED(status)) << "gfobench ended before it was killed; lengthen the campaign";
   const std::size_t kept = line_count(journal);
   EXPECT_GE(kept, 3u);
