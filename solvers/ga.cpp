@@ -49,8 +49,8 @@ std::uint64_t encode(const Coding& coding, double x) {
 
 double decode(const Coding& coding, std::uint64_t code) {
   if (coding.gray) code = from_gray(code);
-  if (code == coding.max_code()) return coding.upper;  // exact, whatever the rounding of step
-  return std::min(coding.lower + static_cast<double>(code) * coding.step, coding.upper);
+  const double x = std::min(coding.lower + static_cast<double>(code) * coding.step, coding.upper);
+  return code == coding.max_code() ? coding.upper : x;  // exact, whatever the rounding of step
 }
 
 void crossover(std::uint64_t parent_a, std::uint64_t parent_b, int bits, int cut,
@@ -75,21 +75,43 @@ std::uint64_t BitMutation::next_gap(Rng& rng) const {
 }
 
 void BitMutation::apply(std::span<std::uint64_t> codes, std::span<const int> bits, Rng& rng) {
+  constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
+  const std::size_t n = bits.size();
+  first_bit_.resize(n + 1);  // allocates on the first call only
+  first_bit_[0] = 0;
+  for (std::size_t j = 0; j < n; ++j)
+    first_bit_[j + 1] = first_bit_[j] + static_cast<std::uint64_t>(bits[j]);
+  const std::uint64_t row_bits = first_bit_[n];
+  const std::uint64_t rows = codes.size() / n;
+  const std::uint64_t total = rows * row_bits + first_bit_[codes.size() - rows * n];
+
+  // A local copy of the generator: stores into the codes could otherwise alias its state,
+  // which the compiler would then reload after every store.
+  Rng local = rng;
   if (!gap_drawn_) {
-    gap_ = next_gap(rng);
+    gap_ = next_gap(local);
     gap_drawn_ = true;
   }
-  std::size_t variable = 0;
-  for (auto& code : codes) {
-    const auto width = static_cast<std::uint64_t>(bits[variable]);
-    while (gap_ < width) {
-      code ^= std::uint64_t{1} << gap_;
-      const std::uint64_t next = next_gap(rng);
-      gap_ = next >= std::numeric_limits<std::uint64_t>::max() - gap_ ? next : gap_ + 1 + next;
+  // Jump from flip to flip through the string; the cost is per flip, not per bit or code.
+  // The row is followed by subtraction: gaps are about a row long, and a division would cost
+  // more than the few steps.
+  std::uint64_t position = gap_;
+  std::uint64_t row = 0, row_start = 0;
+  while (position < total) {
+    while (position - row_start >= row_bits) {
+      ++row;
+      row_start += row_bits;
     }
-    if (gap_ != std::numeric_limits<std::uint64_t>::max()) gap_ -= width;
-    if (++variable == bits.size()) variable = 0;
+    const std::uint64_t offset = position - row_start;
+    std::size_t j = 0;
+    while (first_bit_[j + 1] <= offset)
+      ++j;
+    codes[row * n + j] ^= std::uint64_t{1} << (offset - first_bit_[j]);
+    const std::uint64_t next = next_gap(local);
+    position = next >= kNever - position ? kNever : position + 1 + next;
   }
+  gap_ = position == kNever ? kNever : position - total;
+  rng = local;
 }
 
 }  // namespace ga
@@ -215,17 +237,26 @@ class Run {
     return best_value_ < reference - options_.stagnation_tolerance * std::abs(reference);
   }
 
-  std::size_t select() {
+  // An index in [0, size_) from 32 random bits by multiply-shift; the bias, below
+  // size_ / 2^32, is far below anything a run could show, and one 64-bit draw gives two.
+  std::size_t index_below(std::uint64_t bits32) const {
+    return static_cast<std::size_t>((bits32 * size_) >> 32);
+  }
+
+  std::size_t select(Rng& rng) const {
     if (roulette_) {
-      const double u = rng_.uniform() * rank_weights_.back();
+      const double u = rng.uniform() * rank_weights_.back();
       const auto r = static_cast<std::size_t>(
           std::upper_bound(rank_weights_.begin(), rank_weights_.end(), u) - rank_weights_.begin());
       return order_[std::min(r, size_ - 1)];
     }
-    std::size_t winner = static_cast<std::size_t>(rng_.below(size_));
+    const double* values = current_.values.data();
+    std::uint64_t r = rng();
+    std::size_t winner = index_below(r >> 32);
     for (long long t = 1; t < options_.tournament_size; ++t) {
-      const auto other = static_cast<std::size_t>(rng_.below(size_));
-      if (current_.values[other] < current_.values[winner]) winner = other;
+      if (t % 2 == 0) r = rng();
+      const std::size_t other = index_below(t % 2 == 1 ? r & 0xffffffffu : r >> 32);
+      if (values[other] < values[winner]) winner = other;
     }
     return winner;
   }
@@ -249,16 +280,26 @@ class Run {
     sort_order();
     for (std::size_t e = 0; e < elites_; ++e)
       copy_row(current_, order_[e], next_, e);
+    // The crossover decision takes the high 32 bits of a draw (against the probability scaled
+    // to 2^32), the cut the low 32 bits by multiply-shift.
+    const auto crossover_threshold =
+        static_cast<std::uint64_t>(std::ldexp(options_.crossover_probability, 32));
+    Rng rng = rng_;  // a local copy: the stores into the children cannot alias it
+    const int* bits = bits_.data();
     for (std::size_t i = elites_; i < size_; i += 2) {
-      const std::uint64_t* a = codes(current_, select());
-      const std::uint64_t* b = codes(current_, select());
+      const std::uint64_t* a = codes(current_, select(rng));
+      const std::uint64_t* b = codes(current_, select(rng));
       std::uint64_t* child_a = codes(next_, i);
       // With an odd number of children the last pair's second child is discarded.
       std::uint64_t* child_b = i + 1 < size_ ? codes(next_, i + 1) : spare_.data();
       for (std::size_t j = 0; j < n_; ++j) {
-        if (rng_.uniform() < options_.crossover_probability) {
-          const int nb = bits_[j];
-          const int cut = nb == 1 ? 0 : 1 + static_cast<int>(rng_.below(nb - 1));
+        const std::uint64_t r = rng();
+        if ((r >> 32) < crossover_threshold) {
+          const int nb = bits[j];
+          const int cut =
+              nb == 1 ? 0
+                      : 1 + static_cast<int>(
+                                ((r & 0xffffffffu) * static_cast<std::uint64_t>(nb - 1)) >> 32);
           ga::crossover(a[j], b[j], nb, cut, child_a[j], child_b[j]);
         } else {
           child_a[j] = a[j];
@@ -266,6 +307,7 @@ class Run {
         }
       }
     }
+    rng_ = rng;
     const std::size_t children = size_ - elites_;
     mutation_.apply(std::span(next_.codes).subspan(elites_ * n_, children * n_), bits_, rng_);
     for (std::size_t i = elites_; i < size_; ++i)
@@ -282,8 +324,9 @@ class Run {
 
   void restart() {
     ++restarts_;
-    // A zoom that found nothing better than the design it was centred on sends the next
-    // population back to the whole box; after that the zooming starts again.
+    // A zoom that found nothing better (by the stagnation tolerance) than the design it was
+    // centred on sends the next population back to the whole box; after that the zooming
+    // starts again.
     const bool zoom = std::isfinite(best_value_) &&
                       !(last_restart_was_zoom_ && !improves_on(value_at_last_restart_));
     for (std::size_t j = 0; j < n_; ++j) {
@@ -297,6 +340,10 @@ class Run {
       }
     }
     last_restart_was_zoom_ = zoom;
+    // A population from the whole box starts a new line of zooms: it is judged, and later
+    // zoomed around, by its own best, not by the best found so far (the evaluator keeps that
+    // one), or the old basin's value would declare it stagnant before it had a chance.
+    if (!zoom) best_value_ = std::numeric_limits<double>::infinity();
     value_at_last_restart_ = best_value_;
     derive_codings();
     std::size_t first = 0;

@@ -25,19 +25,27 @@
 // `mutation_probability`. The children are evaluated together in one Evaluator::evaluate_batch.
 //
 // Restarts (Section 3.1: GOOD's user "is able to start complete new populations in intervals
-// where optima can be expected", which avoids premature convergence). When the best value found
-// has not improved by more than `stagnation_tolerance` (relative) for `stagnation_generations`
-// generations, every interval is reduced by reduce_interval() (mc_reduce.hpp): width times
-// `restart_shrink` (never below `min_width` times the original width), centred on the best
-// design found and clipped to the box; the coding is derived again on the new intervals (so in
-// tolerance mode each restart refines the resolution), and a complete new random population is
-// drawn in them, with the best design found inserted as an elite. A restart that finds nothing
-// better than what its intervals were centred on means the zoom was in the wrong place: the next
-// restart then draws an independent population in the whole original box, without the elite
-// (which would take it over within a few generations and lead it back to the same basin); the
-// best design found is kept by the solver and is the centre of the next zoom if nothing better
-// turns up. After that the zooming starts again.
+// where optima can be expected", which avoids premature convergence). When the best value of the
+// current line of search has not improved by more than `stagnation_tolerance` (relative) for
+// `stagnation_generations` generations, every interval is reduced by reduce_interval()
+// (mc_reduce.hpp): width times `restart_shrink` (never below `min_width` times the original
+// width), centred on that best design and clipped to the box; the coding is derived again on the
+// new intervals (so in tolerance mode each restart refines the resolution), and a complete new
+// random population is drawn in them, with the best design inserted as an elite (exact design and
+// value, code = the nearest grid point). A zoom that finds nothing better than the design it was
+// centred on means the search is stuck in that basin: the next restart draws an independent
+// population in the whole original box, without the elite, and starts a new line of search,
+// judged (and later zoomed around) by its own best; otherwise the old basin's value would declare
+// it stagnant long before it could reach another basin, and the elite would take it over within
+// a few generations. The best design of the whole run is the evaluator's, whatever the line.
 //
+// Defaults, measured on robot-apr20-case1 at a budget of 100000 (seeds 1..11, median best):
+// Gray coding 10.7 N against 25 N for plain binary (elites 1); elites = 10 with a restart when
+// 20 generations gain less than 1 % and restart_shrink = 0.7, 4.5 N (quartiles 0.85 and 7.3),
+// where elites = 1 and a 1e-6 tolerance let the population creep for the whole budget. The
+// paper's 3.15 N is not reached in the median: a binary-coded GA moves along this problem's
+// narrow curved valley one coordinate at a time.
+
 // The solver never stops by itself: the evaluator's budget, target or time limit ends the run.
 // No allocation happens in the generation loop; all randomness comes from one gfo::Rng.
 #pragma once
@@ -45,6 +53,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "solvers/random.hpp"
 #include "solvers/solver.hpp"
@@ -60,10 +69,10 @@ struct GaOptions {
   double tolerance = 1e-4;                // relative to each current interval, used when bits = 0
   std::string selection = "tournament";   // "tournament" or "roulette" (linear rank weights)
   long long tournament_size = 2;          // designs compared per tournament
-  long long elites = 1;                   // best designs passed unchanged to the next generation
-  long long stagnation_generations = 30;  // generations without improvement before a restart
-  double stagnation_tolerance = 1e-6;     // relative improvement of the best that counts as one
-  double restart_shrink = 0.5;            // interval width factor at a restart, in (0, 1]
+  long long elites = 10;                  // best designs passed unchanged to the next generation
+  long long stagnation_generations = 20;  // generations without improvement before a restart
+  double stagnation_tolerance = 1e-2;     // relative improvement of the best that counts as one
+  double restart_shrink = 0.7;            // interval width factor at a restart, in (0, 1]
   double min_width = 1e-9;                // floor of an interval's width, relative to the original
 
   void read(ParameterReader& reader);
@@ -131,8 +140,9 @@ class BitMutation {
   std::uint64_t next_gap(Rng& rng) const;
 
   double probability_;
-  double log_keep_;        // log(1 - probability)
-  std::uint64_t gap_ = 0;  // bits to leave before the next flip
+  double log_keep_;                       // log(1 - probability)
+  std::uint64_t gap_ = 0;                 // bits to leave before the next flip
+  std::vector<std::uint64_t> first_bit_;  // of each variable within a row of codes
   bool gap_drawn_ = false;
 };
 

@@ -29,7 +29,7 @@ void reduce_interval(double lower, double upper, double centre, double factor, d
 
 struct McReduceOptions {
   long long stage_size = 1000;  // uniform points drawn in the intervals of one stage
-  double shrink = 0.9;          // interval width factor applied after each stage, in (0, 1]
+  double shrink = 0.95;         // interval width factor applied after each stage, in (0, 1]
   double min_width = 1e-6;      // floor of an interval's width, relative to its original width
 
   void read(ParameterReader& reader);
