@@ -323,7 +323,6 @@ class Run {
   }
 
   void restart() {
-    ++restarts_;
     // A zoom that found nothing better (by the stagnation tolerance) than the design it was
     // centred on sends the next population back to the whole box; after that the zooming
     // starts again.
@@ -383,7 +382,6 @@ class Run {
   double best_value_ = std::numeric_limits<double>::infinity();
   double reference_value_ = std::numeric_limits<double>::infinity();  // see evaluate()
   long long stagnant_generations_ = 0;
-  long long restarts_ = 0;
   bool last_restart_was_zoom_ = false;
   double value_at_last_restart_ = std::numeric_limits<double>::infinity();
 };
