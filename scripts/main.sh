@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the main job.
+# Installs what is missing, builds, runs the default campaign (the four APR 20 robot cases
+# against every solver) into out/default (or $GFO_OUT) and writes its HTML report. Arguments go
+# to `gfobench run` (for example --jobs 1). Rerunning resumes an interrupted campaign.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 gfobench=build/bench/cli/gfobench
-"$gfobench" list problems
+out=${GFO_OUT:-out/default}
+"$gfobench" run --out "$out" "$@"
+"$gfobench" report "$out" --out "$out/report"
 echo
-echo "Case 1 at the design of the paper's Table 2 (the paper prints fav = 3.15 N):"
-"$gfobench" eval robot-apr20-case1 64957.72 0.3595802 -0.04250812 0.2047589 0.2047383 \
-  23157.98 0.299869 -0.01765858 0.08741526 3.331267
+echo "Results: $out/results.json and $out/summary.csv"
+echo "Report:  $out/report/index.html"
