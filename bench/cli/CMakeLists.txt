@@ -4,7 +4,6 @@ add_executable(gfobench
   problem_commands.cpp
   report_commands.cpp
   solver_commands.cpp
-  table.cpp
 )
-target_link_libraries(gfobench PRIVATE gfo::problems gfo::solvers gfo::report CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_link_libraries(gfobench PRIVATE gfo::campaign)
+target_link_libraries(gfobench PRIVATE gfo::problems gfo::solvers gfo::campaign gfo::report
+  gfo::text_table CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -13,7 +13,7 @@
 #include "bench/campaign/runner.hpp"
 #include "bench/campaign/summary.hpp"
 #include "bench/cli/commands.hpp"
-#include "bench/cli/table.hpp"
+#include "bench/text_table.hpp"
 
 namespace gfo::cli {
 
@@ -118,7 +118,7 @@ std::string share_text(double share) {
 
 void print_summary(const std::vector<campaign::SummaryRow>& rows) {
   std::string problem;
-  std::unique_ptr<Table> table;
+  std::unique_ptr<TextTable> table;
   auto flush = [&] {
     if (!table) return;
     std::cout << "\n" << problem << "\n";
@@ -132,7 +132,7 @@ void print_summary(const std::vector<campaign::SummaryRow>& rows) {
       for (const auto& target : row.targets)
         header.push_back("f<=" + format_number(target.target));
       header.insert(header.end(), {"wall s (median)", "objective share"});
-      table = std::make_unique<Table>(header);
+      table = std::make_unique<TextTable>(header);
     }
     std::vector<std::string> cells = {row.solver,
                                       std::to_string(row.trials),

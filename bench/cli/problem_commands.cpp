@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "bench/cli/commands.hpp"
-#include "bench/cli/table.hpp"
+#include "bench/text_table.hpp"
 #include "problems/registry.hpp"
 #include "solvers/evaluator.hpp"
 
@@ -14,7 +14,7 @@ namespace gfo::cli {
 namespace {
 
 void list_problems() {
-  Table table({"id", "dim", "best known", "description"});
+  TextTable table({"id", "dim", "best known", "description"});
   for (const auto& id : listed_problem_ids()) {
     const Problem problem = make_problem(id);
     table.add({problem.id, std::to_string(problem.dimension()),
@@ -33,7 +33,7 @@ void describe(const std::string& id) {
             << "dimension: " << problem.dimension() << "\n";
   if (problem.is_constrained())
     std::cout << "constraints: " << problem.num_constraints << " inequalities g(x) <= 0\n";
-  Table variables({"variable", "unit", "lower", "upper", "best known"});
+  TextTable variables({"variable", "unit", "lower", "upper", "best known"});
   for (std::size_t i = 0; i < problem.dimension(); ++i) {
     const bool known = problem.best_known && !problem.best_known->x.empty();
     variables.add({problem.variables[i].name,
@@ -53,7 +53,7 @@ void describe(const std::string& id) {
   if (!docs.empty()) {
     std::cout << "\nparameters (append as " << id.substr(0, id.find(':'))
               << ":name=value,name=value):\n";
-    Table parameters({"name", "default", "meaning"});
+    TextTable parameters({"name", "default", "meaning"});
     for (const auto& doc : docs)
       parameters.add({doc.name, doc.default_value, doc.description});
     parameters.print(std::cout);

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "bench/cli/commands.hpp"
-#include "bench/cli/table.hpp"
+#include "bench/text_table.hpp"
 #include "problems/registry.hpp"
 #include "solvers/registry.hpp"
 #include "solvers/result_json.hpp"
@@ -24,7 +24,7 @@ struct SolveArguments {
 };
 
 void list_solvers() {
-  Table table({"id", "family", "description"});
+  TextTable table({"id", "family", "description"});
   for (const auto& info : solver_infos())
     table.add({info.id, info.family, info.summary});
   table.print(std::cout);
@@ -33,7 +33,7 @@ void list_solvers() {
 }
 
 void list_options(const std::string& id) {
-  Table table({"option", "default", "meaning"});
+  TextTable table({"option", "default", "meaning"});
   for (const auto& doc : solver_option_docs(id))
     table.add({doc.name, doc.default_value, doc.description});
   table.print(std::cout);

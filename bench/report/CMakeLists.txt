@@ -8,5 +8,5 @@ add_library(gfo_report
   trial_statistics.cpp
 )
 add_library(gfo::report ALIAS gfo_report)
-target_link_libraries(gfo_report PUBLIC gfo::campaign gfo::problems gfo::solvers
+target_link_libraries(gfo_report PUBLIC gfo::campaign gfo::problems gfo::solvers gfo::text_table
   nlohmann_json::nlohmann_json)

@@ -1,4 +1,5 @@
 #include "bench/report/compare.hpp"
+#include "bench/text_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -93,32 +94,6 @@ std::string change_name(Change change) {
 
 nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
-// Left-aligned columns separated by two spaces, a rule under the header.
-std::string aligned(const std::vector<std::vector<std::string>>& rows) {
-  std::vector<std::size_t> widths;
-  for (const auto& row : rows) {
-    widths.resize(std::max(widths.size(), row.size()), 0);
-    for (std::size_t i = 0; i < row.size(); ++i)
-      widths[i] = std::max(widths[i], row[i].size());
-  }
-  std::string out;
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    std::string line;
-    for (std::size_t i = 0; i < rows[r].size(); ++i) {
-      line += rows[r][i];
-      if (i + 1 < rows[r].size()) line += std::string(widths[i] - rows[r][i].size() + 2, ' ');
-    }
-    out += line + "\n";
-    if (r == 0) {
-      std::size_t total = 0;
-      for (std::size_t w : widths)
-        total += w + 2;
-      out += std::string(total - 2, '-') + "\n";
-    }
-  }
-  return out;
 }
 
 std::vector<std::vector<std::string>> measure_rows(const Comparison& c) {
@@ -318,7 +293,7 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
 }
 
 std::string format_text(const Comparison& c) {
-  std::string out = header_line(c) + "\n" + aligned(measure_rows(c));
+  std::string out = header_line(c) + "\n" + align_columns(measure_rows(c));
   for (const auto& note : option_notes(c))
     out += "note: " + note + "\n";
   for (const auto& note : c.notes)

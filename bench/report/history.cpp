@@ -1,4 +1,5 @@
 #include "bench/report/history.hpp"
+#include "bench/text_table.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -151,25 +152,7 @@ std::string format_text(const History& history) {
       row.push_back(format_value(v, 6));
     rows.push_back(row);
   }
-  std::vector<std::size_t> widths(header.size(), 0);
-  for (const auto& row : rows)
-    for (std::size_t i = 0; i < row.size(); ++i)
-      widths[i] = std::max(widths[i], row[i].size());
-  std::string out = "metric: " + history.metric.name + "\n\n";
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    std::string line;
-    for (std::size_t i = 0; i < rows[r].size(); ++i) {
-      line += rows[r][i];
-      if (i + 1 < rows[r].size()) line += std::string(widths[i] - rows[r][i].size() + 2, ' ');
-    }
-    out += line + "\n";
-    if (r == 0) {
-      std::size_t total = 0;
-      for (std::size_t w : widths)
-        total += w + 2;
-      out += std::string(total - 2, '-') + "\n";
-    }
-  }
+  std::string out = "metric: " + history.metric.name + "\n\n" + align_columns(rows);
   for (const auto& note : history.notes)
     out += "note: " + note + "\n";
   return out;

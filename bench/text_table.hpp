@@ -1,0 +1,28 @@
+// Plain text tables with aligned columns, for the terminal: one formatter for every command.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace gfo {
+
+// Left-aligned columns separated by two spaces, a rule of dashes under the first row (the
+// header). Rows may have fewer cells than the widest.
+std::string align_columns(const std::vector<std::vector<std::string>>& rows);
+
+class TextTable {
+ public:
+  explicit TextTable(std::vector<std::string> header) : rows_{std::move(header)} {}
+  void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+  std::string str() const { return align_columns(rows_); }
+  void print(std::ostream& out) const { out << str(); }
+
+ private:
+  std::vector<std::vector<std::string>> rows_;
+};
+
+// %.*g of value, "-" for NaN.
+std::string format_number(double value, int significant_digits = 6);
+
+}  // namespace gfo
