@@ -53,6 +53,16 @@ double decode(const Coding& coding, std::uint64_t code) {
   return code == coding.max_code() ? coding.upper : x;  // exact, whatever the rounding of step
 }
 
+void spread_interval(double archive_min, double archive_max, double lower, double upper,
+                     double margin, double least_factor, double floor_width, double box_lower,
+                     double box_upper, double& new_lower, double& new_upper) {
+  const double width = std::max({(1.0 + 2.0 * margin) * (archive_max - archive_min),
+                                 least_factor * (upper - lower), floor_width});
+  const double centre = 0.5 * (archive_min + archive_max);
+  new_lower = std::max(box_lower, centre - 0.5 * width);
+  new_upper = std::min(box_upper, centre + 0.5 * width);
+}
+
 void crossover(std::uint64_t parent_a, std::uint64_t parent_b, int bits, int cut,
                std::uint64_t& child_a, std::uint64_t& child_b) {
   const int tail_bits = bits - cut;
@@ -155,6 +165,11 @@ class Run {
         rank_weights_(size_),
         spare_(n_),
         best_x_(n_),
+        spread_(options.restart_rule == "spread"),
+        archive_capacity_(spread_ ? static_cast<std::size_t>(options.archive_size) : 0),
+        archive_x_(archive_capacity_ * n_),
+        archive_values_(archive_capacity_),
+        archive_heap_(archive_capacity_),
         roulette_(options.selection == "roulette"),
         gray_(options.coding == "gray") {
     // Rank roulette: cumulative weights N, N-1, ..., 1 of the designs sorted best first.
@@ -232,6 +247,45 @@ class Run {
     }
   }
 
+  // Keeps the design if it is among the best archive_capacity_ distinct (finite-valued) designs
+  // offered since the last restart. A copy of an archived design has the same value, so only
+  // designs of equal value are compared coordinate by coordinate. The slots form a max-heap by
+  // value, so that the worst one is replaced in O(log archive_size).
+  void archive(const double* xi, double value) {
+    if (!std::isfinite(value)) return;
+    const auto worse = [this](std::size_t a, std::size_t b) {
+      return archive_values_[a] < archive_values_[b];
+    };
+    const auto heap_end = archive_heap_.begin() + static_cast<std::ptrdiff_t>(archive_count_);
+    if (archive_count_ == archive_capacity_ && !(value < archive_values_[archive_heap_[0]])) return;
+    const double* values = archive_values_.data();
+    for (const double* v = values;
+         (v = std::find(v, values + archive_count_, value)) != values + archive_count_; ++v) {
+      const auto k = static_cast<std::ptrdiff_t>(v - values);
+      if (std::equal(xi, xi + n_, archive_x_.begin() + k * static_cast<std::ptrdiff_t>(n_))) return;
+    }
+    std::size_t slot = archive_count_;
+    if (archive_count_ == archive_capacity_) {
+      std::pop_heap(archive_heap_.begin(), heap_end, worse);  // the worst slot goes last
+      slot = archive_heap_[archive_count_ - 1];
+    } else {
+      archive_heap_[archive_count_++] = slot;
+    }
+    std::copy_n(xi, n_, archive_x_.begin() + static_cast<std::ptrdiff_t>(slot * n_));
+    archive_values_[slot] = value;
+    std::push_heap(archive_heap_.begin(),
+                   archive_heap_.begin() + static_cast<std::ptrdiff_t>(archive_count_), worse);
+  }
+
+  // The least and greatest value of variable j over the archived designs.
+  void archive_range(std::size_t j, double& low, double& high) const {
+    low = high = archive_x_[j];
+    for (std::size_t k = 1; k < archive_count_; ++k) {
+      low = std::min(low, archive_x_[k * n_ + j]);
+      high = std::max(high, archive_x_[k * n_ + j]);
+    }
+  }
+
   bool improves_on(double reference) const {
     if (!std::isfinite(reference)) return std::isfinite(best_value_);
     return best_value_ < reference - options_.stagnation_tolerance * std::abs(reference);
@@ -271,13 +325,25 @@ class Run {
     if (roulette_) {
       std::sort(order_.begin(), order_.end(), better);
     } else {
-      std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(elites_),
-                        order_.end(), better);
+      // At least the best design comes first: the archive reads it even without elites.
+      std::partial_sort(
+          order_.begin(),
+          order_.begin() + static_cast<std::ptrdiff_t>(std::max<std::size_t>(elites_, 1)),
+          order_.end(), better);
     }
+  }
+
+  // Offers the current population's elites (at least its best design) to the archive.
+  // Offering only these, once per generation, rather than every child keeps the archive's cost
+  // a fraction of the generation's.
+  void archive_elites() {
+    for (std::size_t e = 0; e < std::max<std::size_t>(elites_, 1); ++e)
+      archive(x(current_, order_[e]), current_.values[order_[e]]);
   }
 
   void next_generation() {
     sort_order();
+    if (spread_) archive_elites();
     for (std::size_t e = 0; e < elites_; ++e)
       copy_row(current_, order_[e], next_, e);
     // The crossover decision takes the high 32 bits of a draw (against the probability scaled
@@ -323,14 +389,25 @@ class Run {
   }
 
   void restart() {
+    if (spread_) {
+      sort_order();
+      archive_elites();
+    }
     // A zoom that found nothing better (by the stagnation tolerance) than the design it was
     // centred on sends the next population back to the whole box; after that the zooming
     // starts again.
     const bool zoom = std::isfinite(best_value_) &&
-                      !(last_restart_was_zoom_ && !improves_on(value_at_last_restart_));
+                      !(last_restart_was_zoom_ && !improves_on(value_at_last_restart_)) &&
+                      (!spread_ || archive_count_ > 0);
     for (std::size_t j = 0; j < n_; ++j) {
-      if (zoom) {
-        const double floor_width = options_.min_width * (box_upper_[j] - box_lower_[j]);
+      const double floor_width = options_.min_width * (box_upper_[j] - box_lower_[j]);
+      if (zoom && spread_) {
+        double low = 0.0, high = 0.0;
+        archive_range(j, low, high);
+        ga::spread_interval(low, high, lower_[j], upper_[j], options_.restart_margin,
+                            options_.restart_shrink, floor_width, box_lower_[j], box_upper_[j],
+                            lower_[j], upper_[j]);
+      } else if (zoom) {
         reduce_interval(lower_[j], upper_[j], best_x_[j], options_.restart_shrink, floor_width,
                         box_lower_[j], box_upper_[j], lower_[j], upper_[j]);
       } else {
@@ -345,6 +422,10 @@ class Run {
     if (!zoom) best_value_ = std::numeric_limits<double>::infinity();
     value_at_last_restart_ = best_value_;
     derive_codings();
+    // The archive describes the current population's designs since this restart; the elite
+    // below is its first entry.
+    archive_count_ = 0;
+    if (spread_ && std::isfinite(best_value_) && zoom) archive(best_x_.data(), best_value_);
     std::size_t first = 0;
     if (std::isfinite(best_value_) && zoom) {
       std::uint64_t* c = codes(current_, 0);
@@ -377,6 +458,12 @@ class Run {
   std::vector<double> rank_weights_;
   std::vector<std::uint64_t> spare_;
   std::vector<double> best_x_;
+  bool spread_;
+  std::size_t archive_capacity_;
+  std::vector<double> archive_x_;  // archive_capacity_ designs, row by row; see archive()
+  std::vector<double> archive_values_;
+  std::vector<std::size_t> archive_heap_;  // slots 0..archive_count_ - 1, worst value first
+  std::size_t archive_count_ = 0;
   bool roulette_;
   bool gray_;
   double best_value_ = std::numeric_limits<double>::infinity();
@@ -415,9 +502,18 @@ void GaOptions::read(ParameterReader& reader) {
   stagnation_tolerance =
       reader.real("stagnation_tolerance", stagnation_tolerance,
                   "relative decrease of the best value that counts as an improvement, >= 0");
+  restart_rule = reader.choice(
+      "restart_rule", restart_rule, {"spread", "centred"},
+      "intervals at a restart: the range of the archived best designs widened by the margin, or "
+      "the current intervals shrunk around the best design");
+  archive_size = reader.integer("archive_size", archive_size,
+                                "best distinct designs kept for the spread restart rule, >= 1");
+  restart_margin = reader.real("restart_margin", restart_margin,
+                               "spread rule: widening of the archive's range on each side, "
+                               "relative to the range, >= 0");
   restart_shrink = reader.real("restart_shrink", restart_shrink,
-                               "interval width factor at a restart, in (0, 1]; centred on the "
-                               "best design and clipped to the box");
+                               "centred rule: interval width factor at a restart; spread rule: "
+                               "least width factor; in (0, 1], clipped to the box");
   min_width = reader.real("min_width", min_width,
                           "floor of an interval's width at restarts, relative to the original "
                           "width, in [0, 1]");
@@ -448,6 +544,11 @@ void GaOptions::validate() const {
     refuse("stagnation_generations", std::to_string(stagnation_generations), "at least 1");
   if (!(stagnation_tolerance >= 0.0 && stagnation_tolerance < 1.0))
     refuse("stagnation_tolerance", format_real(stagnation_tolerance), "a number in [0, 1)");
+  if (restart_rule != "spread" && restart_rule != "centred")
+    refuse("restart_rule", "'" + restart_rule + "'", "'spread' or 'centred'");
+  if (archive_size < 1) refuse("archive_size", std::to_string(archive_size), "at least 1");
+  if (!(restart_margin >= 0.0 && std::isfinite(restart_margin)))
+    refuse("restart_margin", format_real(restart_margin), "a finite number >= 0");
   if (!(restart_shrink > 0.0 && restart_shrink <= 1.0))
     refuse("restart_shrink", format_real(restart_shrink), "a number in (0, 1]");
   if (!(min_width >= 0.0 && min_width <= 1.0))

@@ -25,27 +25,54 @@
 // `mutation_probability`. The children are evaluated together in one Evaluator::evaluate_batch.
 //
 // Restarts (Section 3.1: GOOD's user "is able to start complete new populations in intervals
-// where optima can be expected", which avoids premature convergence). When the best value of the
-// current line of search has not improved by more than `stagnation_tolerance` (relative) for
-// `stagnation_generations` generations, every interval is reduced by reduce_interval()
-// (mc_reduce.hpp): width times `restart_shrink` (never below `min_width` times the original
-// width), centred on that best design and clipped to the box; the coding is derived again on the
-// new intervals (so in tolerance mode each restart refines the resolution), and a complete new
-// random population is drawn in them, with the best design inserted as an elite (exact design and
-// value, code = the nearest grid point). A zoom that finds nothing better than the design it was
-// centred on means the search is stuck in that basin: the next restart draws an independent
-// population in the whole original box, without the elite, and starts a new line of search,
-// judged (and later zoomed around) by its own best; otherwise the old basin's value would declare
-// it stagnant long before it could reach another basin, and the elite would take it over within
-// a few generations. The best design of the whole run is the evaluator's, whatever the line.
+// where optima can be expected", which avoids premature convergence; in Section 3.2 the user
+// looks at where the better designs were found and starts a complete new population in those
+// regions). When the best value of the current line of search has not improved by more than
+// `stagnation_tolerance` (relative) for `stagnation_generations` generations, new intervals are
+// set by `restart_rule`:
+// - "spread" (the default, the paper's rule made mechanical): the solver keeps an archive of the
+//   best `archive_size` distinct designs among the elites (at least the best design) of
+//   every generation since the last restart, the restart's elite included. Variable j's new
+//   interval is spread_interval() below: the range [a_min, a_max] the archived designs span,
+//   widened by `restart_margin` times that range on each side, never narrower than `restart_shrink`
+//   times the current width (so that a population that has collapsed onto one point does not
+//   collapse the intervals with it) nor than `min_width` times the original width, centred on the
+//   range's middle and clipped to the box. The range is what "where the better designs were found"
+//   measures without a user: it is narrow in the variables the good designs agree on and wide in
+//   those they do not, and the margin lets the next population reach past the designs found so far,
+//   along the valley they lie on. One interval per variable, as in GOOD; no clustering into several
+//   regions, which would need a rule of its own for choosing between them.
+// - "centred" (the earlier rule): every interval is reduced by reduce_interval()
+//   (mc_reduce.hpp): width times `restart_shrink` (never below `min_width` times the original
+//   width), centred on the best design and clipped to the box.
+// Then the coding is derived again on the new intervals (so in tolerance mode each restart
+// refines the resolution), and a complete new random population is drawn in them, with the best
+// design inserted as an elite (exact design and value, code = the nearest grid point). A zoom
+// that finds nothing better than the design it started from means the search is stuck in that
+// basin: the next restart draws an independent population in the whole original box, without
+// the elite, and starts a new line of search, judged (and later zoomed around) by its own best;
+// otherwise the old basin's value would declare it stagnant long before it could reach another
+// basin, and the elite would take it over within a few generations. The best design of the
+// whole run is the evaluator's, whatever the line.
 //
-// Defaults, measured on robot-apr20-case1 at a budget of 100000 (seeds 1..11, median best):
-// Gray coding 10.7 N against 25 N for plain binary (elites 1); elites = 10 with a restart when
-// 20 generations gain less than 1 % and restart_shrink = 0.7, 4.5 N (quartiles 0.85 and 7.3),
-// where elites = 1 and a 1e-6 tolerance let the population creep for the whole budget. The
-// paper's 3.15 N is not reached in the median: a binary-coded GA moves along this problem's
-// narrow curved valley one coordinate at a time.
-
+// Defaults, measured on robot-apr20-case1 at a budget of 100000 (median best, with the 3rd and
+// 9th of the 11 sorted values as quartiles): Gray coding 10.7 N against 25 N for plain binary
+// (elites 1, centred rule); elites = 10 with a restart when 20 generations gain less than 1 %,
+// where elites = 1 and a 1e-6 tolerance let the population creep for the whole budget. Restart
+// rules: "centred" with restart_shrink = 0.7 (the earlier default) 4.46 N (0.85, 7.3) on seeds
+// 1..11, 4.15 N (2.4, 11.2) on seeds 12..22, 5.4 N on seeds 1..88; "spread" with the defaults
+// (archive_size 100, restart_margin 0.5, restart_shrink 0.5) 3.61 N (2.7, 14.2), 3.61 N (2.4,
+// 17.8) and 6.2 N. No setting tried (archive 5..200, margin 0..4, least factor 0.1..0.85,
+// stagnation 5..50 generations and 1e-3..0.05, population 30..200, elites 1..20, tolerance
+// 1e-3..1e-7) brought the median clearly below the paper's 3.15 N on both seed sets; the
+// spread between seeds (quartiles a factor 4 apart) is larger than any difference between
+// rules. Most of the budget goes to creeping along the problem's narrow curved valley, which a
+// binary-coded GA follows one coordinate at a time; a restart's population, new and random,
+// is soon taken over by the elite, so the restart mainly refines the coding's resolution. The
+// "spread" rule is the default because it is the paper's, not because it measured better.
+// (Most of the sweeps archived every evaluated design, not the elites; that version was no
+// better on the robot and cost 55 ns more per evaluation on sphere-10.)
+//
 // The solver never stops by itself: the evaluator's budget, target or time limit ends the run.
 // No allocation happens in the generation loop; all randomness comes from one gfo::Rng.
 #pragma once
@@ -72,7 +99,10 @@ struct GaOptions {
   long long elites = 10;                  // best designs passed unchanged to the next generation
   long long stagnation_generations = 20;  // generations without improvement before a restart
   double stagnation_tolerance = 1e-2;     // relative improvement of the best that counts as one
-  double restart_shrink = 0.7;            // interval width factor at a restart, in (0, 1]
+  std::string restart_rule = "spread";    // "spread" (archive's range) or "centred" (on the best)
+  long long archive_size = 100;           // best distinct designs kept for the "spread" rule
+  double restart_margin = 0.5;            // "spread": widening on each side, relative to the range
+  double restart_shrink = 0.5;            // "centred": width factor; "spread": least factor
   double min_width = 1e-9;                // floor of an interval's width, relative to the original
 
   void read(ParameterReader& reader);
@@ -120,6 +150,15 @@ std::uint64_t encode(const Coding& coding, double x);
 // lower + c * step for the grid index c of `code`, never above upper. Requires code <=
 // coding.max_code().
 double decode(const Coding& coding, std::uint64_t code);
+
+// The "spread" restart rule for one variable (see the header comment): the interval of width
+// w = max((1 + 2 margin) (archive_max - archive_min), least_factor (upper - lower), floor_width)
+// centred on (archive_min + archive_max) / 2 and clipped to [box_lower, box_upper], where [lower,
+// upper] is the current interval. It contains [archive_min, archive_max]. Requires box_lower <=
+// archive_min <= archive_max <= box_upper.
+void spread_interval(double archive_min, double archive_max, double lower, double upper,
+                     double margin, double least_factor, double floor_width, double box_lower,
+                     double box_upper, double& new_lower, double& new_upper);
 
 // Single-point crossover of two `bits`-bit strings: the first `cut` bits (the high ones) stay,
 // the other bits - cut (the tail) are exchanged. Requires 0 <= cut <= bits.

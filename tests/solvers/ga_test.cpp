@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -196,6 +197,7 @@ TEST(GaRestart, NewPopulationIsDrawnInTheShrunkIntervals) {
   // Flat (no improvement possible) except for one first best point: the GA stagnates at once.
   problem.objective = [](std::span<const double>) { return 1.0; };
   GaOptions options;
+  options.restart_rule = "centred";
   options.population = 20;
   options.stagnation_generations = 2;
   options.restart_shrink = 0.5;
@@ -213,6 +215,86 @@ TEST(GaRestart, NewPopulationIsDrawnInTheShrunkIntervals) {
       EXPECT_GE(x[j], std::max(0.0, best[j] - 0.25) - 1e-12) << "point " << i;
       EXPECT_LE(x[j], std::min(1.0, best[j] + 0.25) + 1e-12) << "point " << i;
     }
+  }
+}
+
+// The spread rule, worked by hand: the archive's range widened by the margin on each side,
+// centred on the range's middle, at least the least factor times the current width and the
+// floor, clipped to the box.
+TEST(GaRestart, SpreadIntervalIsTheArchivesRangeWidened) {
+  double lo = 0.0, hi = 0.0;
+  ga::spread_interval(2.0, 4.0, 0.0, 10.0, 0.5, 0.1, 0.0, 0.0, 10.0, lo, hi);  // 2 + 2 * 1
+  EXPECT_DOUBLE_EQ(lo, 1.0);
+  EXPECT_DOUBLE_EQ(hi, 5.0);
+  ga::spread_interval(8.0, 9.5, 0.0, 10.0, 1.0, 0.1, 0.0, 0.0, 10.0, lo, hi);  // clipped above
+  EXPECT_DOUBLE_EQ(lo, 6.5);
+  EXPECT_DOUBLE_EQ(hi, 10.0);
+  ga::spread_interval(3.0, 3.1, 0.0, 10.0, 0.5, 0.3, 0.0, 0.0, 10.0, lo, hi);  // 0.3 * 10 wins
+  EXPECT_DOUBLE_EQ(lo, 1.55);
+  EXPECT_DOUBLE_EQ(hi, 4.55);
+  ga::spread_interval(3.0, 3.0, 2.0, 4.0, 0.5, 0.1, 1.0, 0.0, 10.0, lo, hi);  // the floor wins
+  EXPECT_DOUBLE_EQ(lo, 2.5);
+  EXPECT_DOUBLE_EQ(hi, 3.5);
+}
+
+// A whole run with the spread rule: the archive is rebuilt here from the recorded points (the
+// best `archive_size` distinct designs of the 30 evaluated before the restart, by a value the
+// test computes itself), and the 19 new points must lie in its documented intervals and fill
+// them.
+TEST(GaRestart, NewPopulationIsDrawnInTheArchivesSpread) {
+  Problem problem;
+  problem.id = "tilted-plane";
+  problem.variables = plain_variables(2);
+  problem.lower = {0.0, 0.0};
+  problem.upper = {1.0, 1.0};
+  const auto f = [](std::span<const double> x) { return 1.0 + x[0] + 2.0 * x[1]; };
+  problem.objective = f;
+  GaOptions options;
+  options.population = 20;
+  options.elites = 10;
+  options.restart_rule = "spread";
+  options.archive_size = 5;
+  options.restart_margin = 0.5;
+  options.restart_shrink = 0.1;
+  options.min_width = 0.0;
+  // A 90 % gain is impossible on f in [1, 4]: the first generation of children is stagnant and
+  // the restart follows at once.
+  options.stagnation_generations = 1;
+  options.stagnation_tolerance = 0.9;
+  const GeneticAlgorithm ga(options);
+  RunOptions run;
+  run.budget = 20 + 10 + 19;  // first population, one generation of children, the restart
+  run.record_points = run.budget;
+  run.seed = 3;
+  const RunResult result = solve(problem, ga, run);
+  ASSERT_EQ(result.sampled_points.size(), run.budget);
+
+  std::vector<std::vector<double>> before(result.sampled_points.begin(),
+                                          result.sampled_points.begin() + 30);
+  std::sort(before.begin(), before.end(),
+            [&](const auto& a, const auto& b) { return f(a) < f(b); });
+  before.erase(std::unique(before.begin(), before.end()), before.end());
+  ASSERT_GE(before.size(), 5u);
+  for (std::size_t j = 0; j < 2; ++j) {
+    double a_min = 1.0, a_max = 0.0;
+    for (std::size_t k = 0; k < 5; ++k) {
+      a_min = std::min(a_min, before[k][j]);
+      a_max = std::max(a_max, before[k][j]);
+    }
+    const double width = std::max(2.0 * (a_max - a_min), 0.1);
+    const double lo = std::max(0.0, 0.5 * (a_min + a_max) - 0.5 * width);
+    const double hi = std::min(1.0, 0.5 * (a_min + a_max) + 0.5 * width);
+    ASSERT_LT(hi - lo, 0.9) << "variable " << j << ": the test needs a real reduction";
+    double seen_min = 1.0, seen_max = 0.0;
+    for (std::size_t i = 30; i < run.budget; ++i) {
+      const double xj = result.sampled_points[i][j];
+      EXPECT_GE(xj, lo - 1e-12) << "point " << i << " variable " << j;
+      EXPECT_LE(xj, hi + 1e-12) << "point " << i << " variable " << j;
+      seen_min = std::min(seen_min, xj);
+      seen_max = std::max(seen_max, xj);
+    }
+    // 19 uniform points cover less than half of their interval with probability below 1e-4.
+    EXPECT_GT(seen_max - seen_min, 0.5 * (hi - lo)) << "variable " << j;
   }
 }
 
@@ -251,6 +333,9 @@ TEST(GaOptions, EachBadOptionIsRefusedByName) {
   expect_refused("restart_shrink", "0");
   expect_refused("restart_shrink", "1.5");
   expect_refused("min_width", "2");
+  expect_refused("restart_rule", "random");
+  expect_refused("archive_size", "0");
+  expect_refused("restart_margin", "-0.5");
 }
 
 TEST(GaOptions, ValidateNamesTheField) {
