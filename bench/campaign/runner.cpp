@@ -23,8 +23,20 @@ namespace {
 
 constexpr const char* kJournalFormat = "gfobench-journal/1";
 
+// The build that runs the trials is part of the header: a journal is resumed only by the same
+// commit and flags, so one result set never mixes trials of two builds.
+nlohmann::json build_identity() {
+  const nlohmann::json machine = machine_info();
+  nlohmann::json build;
+  for (const char* key :
+       {"gfobench_commit", "gfobench_dirty", "compiler", "compiler_flags", "build_type"})
+    build[key] = machine.value(key, nlohmann::json());
+  return build;
+}
+
 nlohmann::json journal_header(const CampaignSpec& spec) {
-  return {{"journal", kJournalFormat}, {"campaign", identity_json(spec)}};
+  return {
+      {"journal", kJournalFormat}, {"campaign", identity_json(spec)}, {"build", build_identity()}};
 }
 
 std::string short_text(const nlohmann::json& value) {
@@ -112,6 +124,13 @@ JournalContents read_journal(const std::filesystem::path& path, const nlohmann::
                                  differences(json.at("campaign"), header.at("campaign")) +
                                  "); refusing to resume. Run with another --out, or delete " +
                                  path.parent_path().string() + " to start this campaign over");
+      if (json.value("build", nlohmann::json()) != header.at("build"))
+        throw std::runtime_error(
+            path.string() + " was written by another build (it differs in " +
+            differences(json.value("build", nlohmann::json::object()), header.at("build")) +
+            "); refusing to mix builds in one result set. Run with another "
+            "--out, or delete " +
+            path.parent_path().string() + " to start this campaign over");
       contents.has_header = true;
       continue;
     }

@@ -218,6 +218,29 @@ TEST(Runner, RefusesToResumeAnotherCampaign) {
   EXPECT_TRUE(run(changed, out.path, 2).complete);
 }
 
+TEST(Runner, RefusesToResumeAJournalOfAnotherBuild) {
+  TempDir out("build");
+  run(small_campaign(), out.path, 2, 1);  // interrupted after one trial
+  const std::filesystem::path journal = out.path / "journal.jsonl";
+  std::ifstream in(journal);
+  std::string header_line, rest, line;
+  std::getline(in, header_line);
+  while (std::getline(in, line))
+    rest += line + "\n";
+  in.close();
+  nlohmann::json header = nlohmann::json::parse(header_line);
+  header["build"]["gfobench_commit"] = "0000000000000000000000000000000000000000";
+  std::ofstream(journal) << header.dump() << "\n" << rest;
+  try {
+    run(small_campaign(), out.path, 2);
+    FAIL() << "resumed a journal of another build";
+  } catch (const std::runtime_error& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("another build"), std::string::npos) << message;
+    EXPECT_NE(message.find("gfobench_commit"), std::string::npos) << message;
+  }
+}
+
 TEST(Runner, TheTimeLimitReachesEveryTrial) {
   TempDir out("failing");
   CampaignSpec spec = small_campaign();
