@@ -128,11 +128,6 @@ void BitMutation::apply(std::span<std::uint64_t> codes, std::span<const int> bit
 
 namespace {
 
-[[noreturn]] void refuse(const std::string& field, const std::string& value,
-                         const std::string& expected) {
-  throw std::invalid_argument("ga: " + field + " is " + value + "; expected " + expected);
-}
-
 // A population stored row by row: codes and decoded designs (population x dimension) and values.
 struct Population {
   Population(std::size_t size, std::size_t dimension)
@@ -520,39 +515,45 @@ void GaOptions::read(ParameterReader& reader) {
 }
 
 void GaOptions::validate() const {
-  if (population < 2) refuse("population", std::to_string(population), "at least 2");
+  if (population < 2) refuse_option("ga", "population", std::to_string(population), "at least 2");
   if (!(crossover_probability >= 0.0 && crossover_probability <= 1.0))
-    refuse("crossover_probability", format_real(crossover_probability), "a number in [0, 1]");
+    refuse_option("ga", "crossover_probability", format_real(crossover_probability),
+                  "a number in [0, 1]");
   if (!(mutation_probability >= 0.0 && mutation_probability <= 1.0))
-    refuse("mutation_probability", format_real(mutation_probability), "a number in [0, 1]");
+    refuse_option("ga", "mutation_probability", format_real(mutation_probability),
+                  "a number in [0, 1]");
   if (bits < 0 || bits > ga::kMaxBits)
-    refuse("bits", std::to_string(bits),
-           "a whole number in [0, " + std::to_string(ga::kMaxBits) + "] (0: from tolerance)");
+    refuse_option(
+        "ga", "bits", std::to_string(bits),
+        "a whole number in [0, " + std::to_string(ga::kMaxBits) + "] (0: from tolerance)");
   if (!(tolerance > 0.0 && tolerance < 1.0))
-    refuse("tolerance", format_real(tolerance), "a number in (0, 1)");
+    refuse_option("ga", "tolerance", format_real(tolerance), "a number in (0, 1)");
   if (coding != "gray" && coding != "binary")
-    refuse("coding", "'" + coding + "'", "'gray' or 'binary'");
+    refuse_option("ga", "coding", "'" + coding + "'", "'gray' or 'binary'");
   if (selection != "tournament" && selection != "roulette")
-    refuse("selection", "'" + selection + "'", "'tournament' or 'roulette'");
+    refuse_option("ga", "selection", "'" + selection + "'", "'tournament' or 'roulette'");
   if (tournament_size < 1 || tournament_size > population)
-    refuse("tournament_size", std::to_string(tournament_size),
-           "a whole number in [1, population = " + std::to_string(population) + "]");
+    refuse_option("ga", "tournament_size", std::to_string(tournament_size),
+                  "a whole number in [1, population = " + std::to_string(population) + "]");
   if (elites < 0 || elites >= population)
-    refuse("elites", std::to_string(elites),
-           "a whole number in [0, population - 1 = " + std::to_string(population - 1) + "]");
+    refuse_option("ga", "elites", std::to_string(elites),
+                  "a whole number in [0, population - 1 = " + std::to_string(population - 1) + "]");
   if (stagnation_generations < 1)
-    refuse("stagnation_generations", std::to_string(stagnation_generations), "at least 1");
+    refuse_option("ga", "stagnation_generations", std::to_string(stagnation_generations),
+                  "at least 1");
   if (!(stagnation_tolerance >= 0.0 && stagnation_tolerance < 1.0))
-    refuse("stagnation_tolerance", format_real(stagnation_tolerance), "a number in [0, 1)");
+    refuse_option("ga", "stagnation_tolerance", format_real(stagnation_tolerance),
+                  "a number in [0, 1)");
   if (restart_rule != "spread" && restart_rule != "centred")
-    refuse("restart_rule", "'" + restart_rule + "'", "'spread' or 'centred'");
-  if (archive_size < 1) refuse("archive_size", std::to_string(archive_size), "at least 1");
+    refuse_option("ga", "restart_rule", "'" + restart_rule + "'", "'spread' or 'centred'");
+  if (archive_size < 1)
+    refuse_option("ga", "archive_size", std::to_string(archive_size), "at least 1");
   if (!(restart_margin >= 0.0 && std::isfinite(restart_margin)))
-    refuse("restart_margin", format_real(restart_margin), "a finite number >= 0");
+    refuse_option("ga", "restart_margin", format_real(restart_margin), "a finite number >= 0");
   if (!(restart_shrink > 0.0 && restart_shrink <= 1.0))
-    refuse("restart_shrink", format_real(restart_shrink), "a number in (0, 1]");
+    refuse_option("ga", "restart_shrink", format_real(restart_shrink), "a number in (0, 1]");
   if (!(min_width >= 0.0 && min_width <= 1.0))
-    refuse("min_width", format_real(min_width), "a number in [0, 1]");
+    refuse_option("ga", "min_width", format_real(min_width), "a number in [0, 1]");
 }
 
 GeneticAlgorithm::GeneticAlgorithm(const Options& options)

@@ -11,9 +11,7 @@ void MonteCarloOptions::read(ParameterReader& reader) {
 }
 
 void MonteCarloOptions::validate() const {
-  if (batch_size < 1)
-    throw std::invalid_argument("mc: batch_size is " + std::to_string(batch_size) +
-                                "; expected at least 1");
+  if (batch_size < 1) refuse_option("mc", "batch_size", std::to_string(batch_size), "at least 1");
 }
 
 MonteCarlo::MonteCarlo(const Options& options)

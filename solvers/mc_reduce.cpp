@@ -16,11 +16,6 @@ namespace {
 // per-batch timing, small enough that a large stage needs no large buffer.
 constexpr std::size_t kBatchPoints = 256;
 
-[[noreturn]] void refuse(const std::string& field, const std::string& value,
-                         const std::string& expected) {
-  throw std::invalid_argument("mc-reduce: " + field + " is " + value + "; expected " + expected);
-}
-
 }  // namespace
 
 void reduce_interval(double lower, double upper, double centre, double factor, double floor_width,
@@ -42,10 +37,12 @@ void McReduceOptions::read(ParameterReader& reader) {
 }
 
 void McReduceOptions::validate() const {
-  if (stage_size < 1) refuse("stage_size", std::to_string(stage_size), "at least 1");
-  if (!(shrink > 0.0 && shrink <= 1.0)) refuse("shrink", format_real(shrink), "a number in (0, 1]");
+  if (stage_size < 1)
+    refuse_option("mc-reduce", "stage_size", std::to_string(stage_size), "at least 1");
+  if (!(shrink > 0.0 && shrink <= 1.0))
+    refuse_option("mc-reduce", "shrink", format_real(shrink), "a number in (0, 1]");
   if (!(min_width >= 0.0 && min_width <= 1.0))
-    refuse("min_width", format_real(min_width), "a number in [0, 1]");
+    refuse_option("mc-reduce", "min_width", format_real(min_width), "a number in [0, 1]");
 }
 
 McReduce::McReduce(const Options& options)

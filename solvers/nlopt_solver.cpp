@@ -153,18 +153,14 @@ void NloptOptions::read(ParameterReader& reader) {
 void NloptOptions::validate() const {
   const std::string id(nlopt_solver_id(method));
   if (population < 0 || population > kMaxPopulation)
-    throw std::invalid_argument(id + ": population is " + std::to_string(population) +
-                                "; expected 0 (NLopt's default) up to " +
-                                std::to_string(kMaxPopulation));
+    refuse_option(id, "population", std::to_string(population),
+                  "0 (NLopt's default) up to " + std::to_string(kMaxPopulation));
   if (!has_population() && population != 0)
-    throw std::invalid_argument(id + ": population is " + std::to_string(population) +
-                                "; DIRECT has no population, expected 0");
+    refuse_option(id, "population", std::to_string(population), "0: DIRECT has no population");
   if (!(xtol_rel >= 0.0 && std::isfinite(xtol_rel)))
-    throw std::invalid_argument(id + ": xtol_rel is " + format_real(xtol_rel) +
-                                "; expected a finite value >= 0 (0 = off)");
+    refuse_option(id, "xtol_rel", format_real(xtol_rel), "a finite value >= 0 (0 = off)");
   if (!(ftol_rel >= 0.0 && std::isfinite(ftol_rel)))
-    throw std::invalid_argument(id + ": ftol_rel is " + format_real(ftol_rel) +
-                                "; expected a finite value >= 0 (0 = off)");
+    refuse_option(id, "ftol_rel", format_real(ftol_rel), "a finite value >= 0 (0 = off)");
 }
 
 NloptSolver::NloptSolver(const NloptOptions& options)

@@ -26,8 +26,8 @@ const SolverInfo& find(std::string_view id) {
     if (info.id == id) return info;
     ids.push_back(info.id);
   }
-  throw std::invalid_argument("unknown solver '" + std::string(id) + "'; closest ids: " +
-                              join_alternatives(closest_matches(id, ids)) +
+  throw std::invalid_argument("unknown solver '" + std::string(id) +
+                              "'; closest ids: " + join_alternatives(closest_matches(id, ids)) +
                               " (see 'gfobench list solvers')");
 }
 
@@ -36,8 +36,10 @@ const SolverInfo& find(std::string_view id) {
 const std::vector<SolverInfo>& solver_infos() {
   static const std::vector<SolverInfo> infos = {
       {"mc", "monte-carlo", "pure Monte Carlo: uniform samples in the box", make<MonteCarlo>},
-      {"mc-reduce", "monte-carlo", "GOOD's Monte Carlo with interval reduction around the best", make<McReduce>},
-      {"ga", "genetic", "GOOD's binary-coded genetic algorithm with restarts in shrunk intervals", make<GeneticAlgorithm>},
+      {"mc-reduce", "monte-carlo", "GOOD's Monte Carlo with interval reduction around the best",
+       make<McReduce>},
+      {"ga", "genetic", "GOOD's binary-coded genetic algorithm with restarts in shrunk intervals",
+       make<GeneticAlgorithm>},
       {"nlopt-crs2", "nlopt", "GN_CRS2_LM: controlled random search", make<NloptCrs2>},
       {"nlopt-isres", "nlopt", "GN_ISRES: ranking ES, constrained", make<NloptIsres>},
       {"nlopt-direct", "nlopt", "GN_DIRECT: dividing rectangles", make<NloptDirect>},

@@ -52,6 +52,12 @@ Termination termination_from_string(std::string_view name) {
   throw std::invalid_argument("unknown termination '" + std::string(name) + "'");
 }
 
+void refuse_option(std::string_view solver, std::string_view field, std::string_view value,
+                   std::string_view expected) {
+  throw std::invalid_argument(std::string(solver) + ": " + std::string(field) + " is " +
+                              std::string(value) + "; expected " + std::string(expected));
+}
+
 RunResult solve(const Problem& problem, const Solver& solver, const RunOptions& options) {
   RunResult result;
   result.problem = problem.id;

@@ -90,6 +90,11 @@ ParameterMap options_map(Options options) {
   return reader.resolved();
 }
 
+// Throws std::invalid_argument("<solver>: <field> is <value>; expected <expected>"): the
+// message of every options struct's validate().
+[[noreturn]] void refuse_option(std::string_view solver, std::string_view field,
+                                std::string_view value, std::string_view expected);
+
 // Runs one trial. Never throws for a failing objective or solver: see RunResult::termination.
 RunResult solve(const Problem& problem, const Solver& solver, const RunOptions& options);
 

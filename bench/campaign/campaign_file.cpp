@@ -300,13 +300,13 @@ CampaignSpec default_campaign() {
   // Coarse targets show which methods get anywhere. Then Table 2 of Segla et al. (1998): the
   // published fav for cases 1 (3.15 N) and 4 (46.09412 N); where the paper withholds it, Table
   // 2's design evaluated by our model, rounded up (case 2: 0.8545 N, case 3: 4.2903 N). The finer
-  // targets are below the paper's designs: controlled random search gets there in 100000
-  // evaluations on cases 1-3, and several methods pass 46.0937 N on case 4.
+  // targets go down to the best known values: cases 1-3 balance exactly (fav ~ 1e-12 N, with
+  // zero-free-length springs), case 4's best known is 46.0930594 N (problems/robot_apr20.cpp).
   spec.targets = {
-      {"robot-apr20-case1", {100, 30, 10, 3.15, 1, 0.1, 0.01}},
-      {"robot-apr20-case2", {100, 30, 10, 1, 0.855, 0.5, 0.25}},
-      {"robot-apr20-case3", {100, 30, 10, 4.3, 1, 0.1, 0.01}},
-      {"robot-apr20-case4", {100, 60, 50, 46.1, 46.09412, 46.0937}},
+      {"robot-apr20-case1", {100, 10, 3.15, 1, 0.1, 1e-2, 1e-4, 1e-6}},
+      {"robot-apr20-case2", {100, 10, 1, 0.855, 0.1, 1e-2, 1e-4, 1e-6}},
+      {"robot-apr20-case3", {100, 10, 4.3, 1, 0.1, 1e-2, 1e-4, 1e-6}},
+      {"robot-apr20-case4", {100, 50, 46.1, 46.09412, 46.0935, 46.09306}},
   };
   return spec;
 }
