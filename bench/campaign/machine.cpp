@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -76,9 +77,24 @@ std::string compiler() {
 
 }  // namespace
 
+std::string executable_fingerprint() {
+  std::ifstream in("/proc/self/exe", std::ios::binary);
+  if (!in) return "unknown";
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a, 64 bits
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i)
+      hash = (hash ^ static_cast<unsigned char>(buffer[i])) * 0x100000001b3ULL;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
 nlohmann::json machine_info() {
   nlohmann::json machine;
   machine["cpu_model"] = field_of("/proc/cpuinfo", "model name", ':');
+  machine["executable_fingerprint"] = executable_fingerprint();
   machine["cores"] = std::thread::hardware_concurrency();
   const std::string memory = field_of("/proc/meminfo", "MemTotal", ':');  // "25000000 kB"
   try {

@@ -5,8 +5,9 @@
 // (/proc/meminfo), os (/etc/os-release PRETTY_NAME), kernel (uname), compiler (__VERSION__),
 // compiler_flags and build_type (as CMake configured them), libraries (versions compiled in),
 // gfobench_commit and gfobench_dirty (git run now against the source folder compiled in;
-// "unknown" and null when git or the folder is missing), date (UTC, ISO 8601).
-// Anything that cannot be read is "unknown" rather than an error.
+// "unknown" and null when git or the folder is missing),
+// executable_fingerprint (FNV-1a of the running program's file: equal for the same build) and
+// date (UTC, ISO 8601). Anything that cannot be read is "unknown" rather than an error.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,5 +15,8 @@
 namespace gfo::campaign {
 
 nlohmann::json machine_info();
+
+// FNV-1a (64 bits, hex) of /proc/self/exe: the identity of the build that is running.
+std::string executable_fingerprint();
 
 }  // namespace gfo::campaign

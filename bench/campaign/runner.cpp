@@ -24,12 +24,12 @@ namespace {
 constexpr const char* kJournalFormat = "gfobench-journal/1";
 
 // The build that runs the trials is part of the header: a journal is resumed only by the same
-// commit and flags, so one result set never mixes trials of two builds.
+// executable (its fingerprint, not the state of the source tree), so one result set never
+// mixes trials of two builds.
 nlohmann::json build_identity() {
   const nlohmann::json machine = machine_info();
   nlohmann::json build;
-  for (const char* key :
-       {"gfobench_commit", "gfobench_dirty", "compiler", "compiler_flags", "build_type"})
+  for (const char* key : {"executable_fingerprint", "compiler", "compiler_flags", "build_type"})
     build[key] = machine.value(key, nlohmann::json());
   return build;
 }

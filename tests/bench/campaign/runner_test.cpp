@@ -229,7 +229,7 @@ TEST(Runner, RefusesToResumeAJournalOfAnotherBuild) {
     rest += line + "\n";
   in.close();
   nlohmann::json header = nlohmann::json::parse(header_line);
-  header["build"]["gfobench_commit"] = "0000000000000000000000000000000000000000";
+  header["build"]["executable_fingerprint"] = "0000000000000000";
   std::ofstream(journal) << header.dump() << "\n" << rest;
   try {
     run(small_campaign(), out.path, 2);
@@ -237,7 +237,7 @@ TEST(Runner, RefusesToResumeAJournalOfAnotherBuild) {
   } catch (const std::runtime_error& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find("another build"), std::string::npos) << message;
-    EXPECT_NE(message.find("gfobench_commit"), std::string::npos) << message;
+    EXPECT_NE(message.find("executable_fingerprint"), std::string::npos) << message;
   }
 }
 
