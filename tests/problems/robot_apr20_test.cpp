@@ -99,8 +99,11 @@ TEST(RobotApr20, Table2Case4MatchesThePrintedFav) {
   EXPECT_LT(relative_difference(fav, 46.09412), 2e-6) << "fav = " << fav;
 }
 
-TEST(RobotApr20, ClosedFormAgreesWithTheEquilibriumEquationsAtEveryGridPoint) {
-  std::mt19937_64 rng(7);
+// Calls check(config, model, design) for every case and both readings, at Table 2's design and
+// at `random_designs` points drawn uniformly in the box.
+template <typename Check>
+void for_every_case_and_reading(int random_designs, std::uint64_t seed, Check check) {
+  std::mt19937_64 rng(seed);
   for (int case_number = 1; case_number <= 4; ++case_number) {
     for (const auto reading : {ArctanReading::printed, ArctanReading::geometric}) {
       RobotApr20Config config = robot_apr20_case_config(case_number);
@@ -108,41 +111,32 @@ TEST(RobotApr20, ClosedFormAgreesWithTheEquilibriumEquationsAtEveryGridPoint) {
       const RobotApr20Model model(config);
       const Problem problem = make_problem("robot-apr20-case" + std::to_string(case_number));
       std::vector<std::vector<double>> designs = {robot_apr20_table2_design(case_number)};
-      for (int i = 0; i < 5; ++i)
+      for (int i = 0; i < random_designs; ++i)
         designs.push_back(random_design(problem, rng));
-      for (const auto& design : designs) {
-        for (const GridForce& f : model.force_field(design)) {
-          const auto [fx, fy] = equilibrium_force(config, design, f.x_m, f.y_m);
-          const double scale = std::max(std::hypot(fx, fy), 1e-6);
-          ASSERT_LE(std::abs(f.fx_n - fx) / scale, 1e-9)
-              << "case " << case_number << " at (" << f.x_m << ", " << f.y_m << ")";
-          ASSERT_LE(std::abs(f.fy_n - fy) / scale, 1e-9)
-              << "case " << case_number << " at (" << f.x_m << ", " << f.y_m << ")";
-        }
-      }
+      for (const auto& design : designs)
+        check(config, model, design);
     }
   }
 }
 
+TEST(RobotApr20, ClosedFormAgreesWithTheEquilibriumEquationsAtEveryGridPoint) {
+  for_every_case_and_reading(5, 7, [](const auto& config, const auto& model, const auto& design) {
+    for (const GridForce& f : model.force_field(design)) {
+      const auto [fx, fy] = equilibrium_force(config, design, f.x_m, f.y_m);
+      const double scale = std::max(std::hypot(fx, fy), 1e-6);
+      ASSERT_LE(std::abs(f.fx_n - fx) / scale, 1e-9) << "at (" << f.x_m << ", " << f.y_m << ")";
+      ASSERT_LE(std::abs(f.fy_n - fy) / scale, 1e-9) << "at (" << f.x_m << ", " << f.y_m << ")";
+    }
+  });
+}
+
 TEST(RobotApr20, AgreesWithTheDirectTranscriptionToOneInTenToTheTwelve) {
-  std::mt19937_64 rng(11);
-  for (int case_number = 1; case_number <= 4; ++case_number) {
-    for (const auto reading : {ArctanReading::printed, ArctanReading::geometric}) {
-      RobotApr20Config config = robot_apr20_case_config(case_number);
-      config.arctan = reading;
-      const RobotApr20Model model(config);
-      const Problem problem = make_problem("robot-apr20-case" + std::to_string(case_number));
-      std::vector<std::vector<double>> designs = {robot_apr20_table2_design(case_number)};
-      for (int i = 0; i < 200; ++i)
-        designs.push_back(random_design(problem, rng));
-      for (const auto& design : designs) {
+  for_every_case_and_reading(
+      200, 11, [](const auto& config, const auto& model, const auto& design) {
         const double fast = model.average_force(design);
         const double naive = reference::robot_apr20_average_force(config, design);
-        ASSERT_LE(relative_difference(fast, naive), 1e-12)
-            << "case " << case_number << ": " << fast << " vs " << naive;
-      }
-    }
-  }
+        ASSERT_LE(relative_difference(fast, naive), 1e-12) << fast << " vs " << naive;
+      });
 }
 
 TEST(RobotApr20, ForceFieldAveragesToFav) {
