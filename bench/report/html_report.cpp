@@ -429,6 +429,7 @@ h1 { font-size: 1.6em; } h2 { margin-top: 2em; border-bottom: 1px solid #ccc; }
 table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
 td, th { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; }
 th { background: #f3f3f3; } td:first-child, th:first-child { text-align: left; }
+td.name { white-space: nowrap; } td.text { text-align: left; }
 figure { display: inline-block; margin: 0.5em; } img { max-width: 100%; }
 figcaption { font-size: 0.85em; color: #555; } .note { color: #8a5a00; }
 code { background: #f3f3f3; padding: 0 0.2em; }
@@ -484,12 +485,16 @@ ReportOutput write_report(const campaign::ResultSet& results, const ReportOption
           std::to_string(budget) + " evaluations per trial. Results: <code>" +
           html(options.source) + "</code>.</p>\n";
   body += "<table><tr><th>solver</th><th>id</th><th>options</th></tr>\n";
-  for (const auto& s : spec.solvers)
-    body += "<tr><td>" + html(s.label) + "</td><td>" + html(s.id) + "</td><td>" +
-            html(format_parameter_list(s.options)) + "</td></tr>\n";
+  for (const auto& s : spec.solvers) {
+    std::string options_text;  // "name=value, name=value": wraps between options
+    for (const auto& [name, value] : s.options)
+      options_text += (options_text.empty() ? "" : ", ") + name + "=" + value;
+    body += "<tr><td class=\"name\">" + html(s.label) + "</td><td class=\"name\">" + html(s.id) +
+            "</td><td class=\"text\">" + html(options_text) + "</td></tr>\n";
+  }
   body += "</table>\n<table><tr><th>machine</th><th></th></tr>\n";
   for (const auto& [key, value] : results.machine.items())
-    body += "<tr><td>" + html(key) + "</td><td>" +
+    body += "<tr><td>" + html(key) + "</td><td class=\"text\">" +
             html(value.is_string() ? value.get<std::string>() : value.dump()) + "</td></tr>\n";
   body += "</table>\n";
 
