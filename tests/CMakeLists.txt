@@ -1,10 +1,16 @@
 include(GoogleTest)
 
-# gfo_test(NAME source... ) : one test program per source file group, discovered by ctest.
+# gfo_test(NAME [SERIAL] source...): one test program, its tests discovered by ctest. SERIAL
+# runs them alone, for tests that compare timings and would see the load of parallel tests.
 function(gfo_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 GFO_TEST "SERIAL" "" "")
+  add_executable(${name} ${GFO_TEST_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE gfo::problems gfo::solvers GTest::gtest_main Threads::Threads ${GFO_TEST_LIBRARIES})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(GFO_TEST_SERIAL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # One line per test file; tests/ mirrors the source tree by name.
@@ -17,7 +23,7 @@ gfo_test(test_solver_contract solvers/solver_contract_test.cpp)
 gfo_test(test_report_mann_whitney bench/report/mann_whitney_test.cpp)
 target_link_libraries(test_report_mann_whitney PRIVATE gfo::report)
 gfo_test(test_classic problems/classic_test.cpp)
-gfo_test(test_report_compare bench/report/compare_test.cpp)
+gfo_test(test_report_compare SERIAL bench/report/compare_test.cpp)
 target_link_libraries(test_report_compare PRIVATE gfo::report)
 target_compile_definitions(test_report_compare PRIVATE GFOBENCH_PATH="$<TARGET_FILE:gfobench>")
 add_dependencies(test_report_compare gfobench)
