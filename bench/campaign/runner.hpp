@@ -5,11 +5,13 @@
 //   std::invalid_argument), and the solvers' options are resolved (defaults included); the
 //   resolved campaign is what the journal's header and results.json record.
 // - OUT/journal.jsonl starts with a header line {"journal": "gfobench-journal/1", "campaign":
-//   identity_json(...)}, followed by one trial object per line (results.hpp's to_json), appended
-//   and flushed as each trial finishes, in completion order. If the journal exists, its header
-//   must describe the same campaign (else std::runtime_error saying how it differs and what to
-//   do); its trials are kept and not run again (matched by problem, solver label, repetition
-//   and seed); a partial last line (a crash while writing) is dropped.
+//   identity_json(...), "build": {executable_fingerprint, compiler, flags, build type}},
+//   followed by one trial object per line (results.hpp's to_json), appended and flushed as each
+//   trial finishes, in completion order. If the journal exists, its header must describe the
+//   same campaign and build (else std::runtime_error saying how it differs and what to do), so
+//   one result set never mixes two builds; its trials are kept and not run again (matched by
+//   problem, solver label, repetition and seed); a partial last line (a crash while writing) is
+//   dropped.
 // - Each trial runs gfo::solve with the campaign's budget, max_wall_seconds and record_points,
 //   no target (a trial runs its whole budget, so that every target's ERT is measured on the
 //   same runs), and the seed trial_seed(campaign seed, problem, label, repetition). The result
