@@ -272,34 +272,6 @@ TEST(Classic, SphereBatchAgreesWithItsObjective) {
   EXPECT_NO_THROW(sphere.objective_batch({}, none));
 }
 
-std::string error_of(const std::string& id) {
-  try {
-    make_problem(id);
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "";
-}
-
-TEST(Classic, BadIdsAndDimensionsNameTheProblem) {
-  for (const auto& [id, name] :
-       std::vector<std::pair<std::string, std::string>>{{"rosenbrock-1", "rosenbrock"},
-                                                        {"sphere-0", "sphere"},
-                                                        {"sphere-x", "sphere"},
-                                                        {"sphere", "sphere"},
-                                                        {"sphere-", "sphere"},
-                                                        {"rastrigin--2", "rastrigin"},
-                                                        {"shekel-6", "shekel-6"},
-                                                        {"hartmann-4", "hartmann-4"},
-                                                        {"branin:a=1", "branin"},
-                                                        {"branin-2", "branin"}}) {
-    const std::string message = error_of(id);
-    EXPECT_FALSE(message.empty()) << id << " was accepted";
-    EXPECT_NE(message.find(name), std::string::npos) << id << ": " << message;
-  }
-  EXPECT_NE(error_of("rosenbrock-1").find(">= 2"), std::string::npos);
-}
-
 TEST(Classic, FactoriesRefuseUndefinedDimensionsThemselves) {
   ParameterReader reader({}, "test");
   try {

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace gfo {
 namespace {
 
@@ -29,6 +33,25 @@ TEST(ProblemRegistry, UnknownIdsNameTheClosestKnownIds) {
   EXPECT_NE(message.find("unknown problem 'robot-apr20-case5'"), std::string::npos) << message;
   EXPECT_NE(message.find("robot-apr20-case1"), std::string::npos) << message;
   EXPECT_NE(error_of("robot-apr20-case1:grid").find("name=value"), std::string::npos);
+}
+
+TEST(ProblemRegistry, BadIdsAndDimensionsNameTheProblem) {
+  for (const auto& [id, name] :
+       std::vector<std::pair<std::string, std::string>>{{"rosenbrock-1", "rosenbrock"},
+                                                        {"sphere-0", "sphere"},
+                                                        {"sphere-x", "sphere"},
+                                                        {"sphere", "sphere"},
+                                                        {"sphere-", "sphere"},
+                                                        {"rastrigin--2", "rastrigin"},
+                                                        {"shekel-6", "shekel-6"},
+                                                        {"hartmann-4", "hartmann-4"},
+                                                        {"branin:a=1", "branin"},
+                                                        {"branin-2", "branin"}}) {
+    const std::string message = error_of(id);
+    EXPECT_FALSE(message.empty()) << id << " was accepted";
+    EXPECT_NE(message.find(name), std::string::npos) << id << ": " << message;
+  }
+  EXPECT_NE(error_of("rosenbrock-1").find(">= 2"), std::string::npos);
 }
 
 TEST(ProblemRegistry, ParametersBecomePartOfTheId) {

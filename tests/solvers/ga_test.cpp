@@ -15,6 +15,7 @@
 #include "solvers/mc_reduce.hpp"
 #include "solvers/random.hpp"
 #include "solvers/registry.hpp"
+#include "tests/solvers/identical_runs.hpp"
 
 namespace gfo {
 namespace {
@@ -382,23 +383,12 @@ TEST(GaRuns, FindsTheMinimumWithPlainBinaryAndGivenBits) {
   EXPECT_LT(result.best_f, 1e-6);
 }
 
-void expect_identical(const RunResult& a, const RunResult& b) {
-  EXPECT_EQ(a.evaluations, b.evaluations);
-  EXPECT_EQ(a.best_f, b.best_f);
-  EXPECT_EQ(a.best_x, b.best_x);
-  ASSERT_EQ(a.trace.size(), b.trace.size());
-  for (std::size_t i = 0; i < a.trace.size(); ++i) {
-    EXPECT_EQ(a.trace[i].evaluation, b.trace[i].evaluation);
-    EXPECT_EQ(a.trace[i].best_f, b.trace[i].best_f);
-  }
-}
-
 TEST(GaRuns, SameSeedSameRunOtherSeedOtherRun) {
   for (const std::string selection : {"tournament", "roulette"}) {
     const ParameterMap options = {{"selection", selection}, {"stagnation_generations", "5"}};
     const RunResult a = run("branin", options, 3000, 42);
     const RunResult b = run("branin", options, 3000, 42);
-    expect_identical(a, b);
+    testing::expect_identical_runs(a, b);
     const RunResult c = run("branin", options, 3000, 43);
     EXPECT_NE(a.best_x, c.best_x);
   }

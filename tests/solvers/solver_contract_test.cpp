@@ -8,6 +8,7 @@
 
 #include "problems/registry.hpp"
 #include "solvers/registry.hpp"
+#include "tests/solvers/identical_runs.hpp"
 
 namespace gfo {
 namespace {
@@ -29,18 +30,6 @@ RunResult run(const std::string& solver_id, const std::string& problem_id, std::
   options.budget = budget;
   options.seed = seed;
   return solve(problem, *solver, options);
-}
-
-void expect_identical(const RunResult& a, const RunResult& b) {
-  EXPECT_EQ(a.evaluations, b.evaluations);
-  EXPECT_EQ(a.best_f, b.best_f);
-  EXPECT_EQ(a.best_x, b.best_x);
-  EXPECT_EQ(a.termination, b.termination);
-  ASSERT_EQ(a.trace.size(), b.trace.size());
-  for (std::size_t i = 0; i < a.trace.size(); ++i) {
-    EXPECT_EQ(a.trace[i].evaluation, b.trace[i].evaluation);
-    EXPECT_EQ(a.trace[i].best_f, b.trace[i].best_f);
-  }
 }
 
 TEST_P(SolverContract, DefaultOptionsAreValidAndFullyResolved) {
@@ -70,14 +59,14 @@ TEST_P(SolverContract, EachBadOptionIsRefusedWithItsName) {
 TEST_P(SolverContract, SameSeedGivesTheSameRunAlsoInTwoThreadsAtOnce) {
   const RunResult first = run(GetParam(), "rastrigin-4", 3000, 42);
   const RunResult second = run(GetParam(), "rastrigin-4", 3000, 42);
-  expect_identical(first, second);
+  testing::expect_identical_runs(first, second);
   RunResult in_thread_a, in_thread_b;
   std::thread a([&] { in_thread_a = run(GetParam(), "rastrigin-4", 3000, 42); });
   std::thread b([&] { in_thread_b = run(GetParam(), "rastrigin-4", 3000, 42); });
   a.join();
   b.join();
-  expect_identical(first, in_thread_a);
-  expect_identical(first, in_thread_b);
+  testing::expect_identical_runs(first, in_thread_a);
+  testing::expect_identical_runs(first, in_thread_b);
 }
 
 TEST_P(SolverContract, TinyBudgetsEndCleanly) {
