@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "solvers/ga_frame.hpp"
 #include "solvers/mc_reduce.hpp"
 
 namespace gfo {
@@ -43,7 +44,9 @@ std::uint64_t from_gray(std::uint64_t gray) {
 std::uint64_t encode(const Coding& coding, double x) {
   if (!(coding.step > 0.0)) return 0;
   const double position = (std::clamp(x, coding.lower, coding.upper) - coding.lower) / coding.step;
-  const auto code = std::min(static_cast<std::uint64_t>(std::llround(position)), coding.max_code());
+  // position >= 0, so adding one half and truncating rounds half away from zero, as llround
+  // does, without its library call.
+  const auto code = std::min(static_cast<std::uint64_t>(position + 0.5), coding.max_code());
   return coding.gray ? to_gray(code) : code;
 }
 
@@ -160,6 +163,9 @@ class Run {
         rank_weights_(size_),
         spare_(n_),
         best_x_(n_),
+        principal_(options.frame == "principal"),
+        unit_designs_(principal_ ? size_ * n_ : 0),
+        unit_coordinates_(principal_ ? size_ * n_ : 0),
         spread_(options.restart_rule == "spread"),
         archive_capacity_(spread_ ? static_cast<std::size_t>(options.archive_size) : 0),
         archive_x_(archive_capacity_ * n_),
@@ -187,6 +193,8 @@ class Run {
   }
 
  private:
+  // The codings of the current intervals: the design variables' (box frame) or the frame's
+  // coordinates' (rotated_).
   void derive_codings() {
     for (std::size_t j = 0; j < n_; ++j) {
       const int nb = options_.bits > 0
@@ -207,6 +215,86 @@ class Run {
     double* xi = x(p, i);
     for (std::size_t j = 0; j < n_; ++j)
       xi[j] = ga::decode(codings_[j], c[j]);
+  }
+
+  // Decodes rows first.. of p: in the box frame row by row; in a rotated frame the coordinates
+  // of all rows first, then the designs in box units in one pass, clamped to the box.
+  void decode_rows(Population& p, std::size_t first) {
+    if (!rotated_) {
+      for (std::size_t i = first; i < size_; ++i)
+        decode_row(p, i);
+      return;
+    }
+    // Both scratch arrays hold the batch coordinate by coordinate (see Frame::to_box_units).
+    const std::size_t rows = size_ - first;
+    for (std::size_t i = first; i < size_; ++i) {
+      const std::uint64_t* c = codes(p, i);
+      for (std::size_t j = 0; j < n_; ++j)
+        unit_coordinates_[j * rows + (i - first)] = ga::decode(codings_[j], c[j]);
+    }
+    frame_.to_box_units(std::span(unit_coordinates_).first(rows * n_),
+                        std::span(unit_designs_).first(rows * n_));
+    for (std::size_t i = first; i < size_; ++i) {
+      double* xi = x(p, i);
+      for (std::size_t k = 0; k < n_; ++k) {
+        const double z = unit_designs_[k * rows + (i - first)];
+        xi[k] = z <= 0.0   ? box_lower_[k]
+                : z >= 1.0 ? box_upper_[k]
+                           : box_lower_[k] + z * (box_upper_[k] - box_lower_[k]);
+      }
+    }
+  }
+
+  double to_unit(double xk, std::size_t k) const {
+    const double width = box_upper_[k] - box_lower_[k];
+    return width > 0.0 ? (xk - box_lower_[k]) / width : 0.0;
+  }
+
+  // The "principal" coding (ga_frame.hpp): fits the frame to the current population, its best
+  // `frame_designs` designs giving the axes, and codes every design again in it, at the nearest
+  // grid point of the new codings. The designs, their values and the elites stay as they are.
+  void update_frame() {
+    const auto best = std::clamp<std::size_t>(
+        static_cast<std::size_t>(std::llround(options_.frame_share * static_cast<double>(size_))),
+        1, size_);
+    // The best `best` designs first, in order; the order of the rest does not matter.
+    for (std::size_t i = 0; i < size_; ++i)
+      order_[i] = i;
+    std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(best),
+                      order_.end(), [this](std::size_t a, std::size_t b) {
+                        return current_.values[a] < current_.values[b] ||
+                               (current_.values[a] == current_.values[b] && a < b);
+                      });
+    for (std::size_t r = 0; r < size_; ++r) {
+      const double* xr = x(current_, order_[r]);
+      for (std::size_t k = 0; k < n_; ++k)
+        unit_designs_[r * n_ + k] = to_unit(xr[k], k);
+    }
+    frame_ = ga::principal_frame(unit_designs_, n_, best, options_.frame_margin, options_.min_width,
+                                 unit_coordinates_);
+    rotated_ = true;
+    std::copy(frame_.lower.begin(), frame_.lower.end(), lower_.begin());
+    std::copy(frame_.upper.begin(), frame_.upper.end(), upper_.begin());
+    derive_codings();
+    for (std::size_t r = 0; r < size_; ++r) {
+      std::uint64_t* c = codes(current_, order_[r]);
+      for (std::size_t j = 0; j < n_; ++j)
+        c[j] = ga::encode(codings_[j], unit_coordinates_[r * n_ + j]);
+    }
+  }
+
+  // Back to the box frame, with the current population's range of each variable as its
+  // current interval (what the restart rules shrink or widen).
+  void leave_frame() {
+    if (!rotated_) return;
+    rotated_ = false;
+    for (std::size_t k = 0; k < n_; ++k) {
+      lower_[k] = upper_[k] = current_.x[k];
+      for (std::size_t i = 1; i < size_; ++i) {
+        lower_[k] = std::min(lower_[k], current_.x[i * n_ + k]);
+        upper_[k] = std::max(upper_[k], current_.x[i * n_ + k]);
+      }
+    }
   }
 
   // Random codes (uniform bits straight from the generator) for rows first.. of p.
@@ -337,6 +425,10 @@ class Run {
   }
 
   void next_generation() {
+    if (principal_ && ++generations_in_frame_ >= options_.frame_interval) {
+      update_frame();
+      generations_in_frame_ = 0;
+    }
     sort_order();
     if (spread_) archive_elites();
     for (std::size_t e = 0; e < elites_; ++e)
@@ -371,8 +463,7 @@ class Run {
     rng_ = rng;
     const std::size_t children = size_ - elites_;
     mutation_.apply(std::span(next_.codes).subspan(elites_ * n_, children * n_), bits_, rng_);
-    for (std::size_t i = elites_; i < size_; ++i)
-      decode_row(next_, i);
+    decode_rows(next_, elites_);
     std::swap(current_, next_);
     evaluate(current_, elites_);
   }
@@ -388,6 +479,8 @@ class Run {
       sort_order();
       archive_elites();
     }
+    leave_frame();
+    generations_in_frame_ = 0;
     // A zoom that found nothing better (by the stagnation tolerance) than the design it was
     // centred on sends the next population back to the whole box; after that the zooming
     // starts again.
@@ -445,7 +538,8 @@ class Run {
   std::size_t size_;
   std::size_t elites_;
   std::span<const double> box_lower_, box_upper_;
-  std::vector<double> lower_, upper_;  // the current search intervals
+  std::vector<double> lower_, upper_;  // the current search intervals (of the coordinates, when
+                                       // rotated_)
   std::vector<ga::Coding> codings_;
   std::vector<int> bits_;
   Population current_, next_;
@@ -453,6 +547,13 @@ class Run {
   std::vector<double> rank_weights_;
   std::vector<std::uint64_t> spare_;
   std::vector<double> best_x_;
+  bool principal_;
+  bool rotated_ = false;  // the codes are coordinates in frame_, not the design variables
+  ga::Frame frame_;
+  long long generations_in_frame_ = 0;  // since the last frame update or restart
+  // Scratch of update_frame() and decode_rows(): designs in box units and their coordinates.
+  std::vector<double> unit_designs_;
+  std::vector<double> unit_coordinates_;
   bool spread_;
   std::size_t archive_capacity_;
   std::vector<double> archive_x_;  // archive_capacity_ designs, row by row; see archive()
@@ -497,6 +598,18 @@ void GaOptions::read(ParameterReader& reader) {
   stagnation_tolerance =
       reader.real("stagnation_tolerance", stagnation_tolerance,
                   "relative decrease of the best value that counts as an improvement, >= 0");
+  frame = reader.choice("frame", frame, {"principal", "box"},
+                        "what the bit strings code: coordinates along the principal axes of the "
+                        "better designs, refitted every frame_interval generations, or the design "
+                        "variables themselves (the paper's coding)");
+  frame_interval = reader.integer("frame_interval", frame_interval,
+                                  "principal frame: generations between two fits, >= 1");
+  frame_share = reader.real("frame_share", frame_share,
+                            "principal frame: share of the population, best first, whose "
+                            "covariance gives the axes, in (0, 1]");
+  frame_margin = reader.real("frame_margin", frame_margin,
+                             "principal frame: widening of the population's range along each "
+                             "axis, on each side, relative to the range, >= 0");
   restart_rule = reader.choice(
       "restart_rule", restart_rule, {"spread", "centred"},
       "intervals at a restart: the range of the archived best designs widened by the margin, or "
@@ -544,6 +657,14 @@ void GaOptions::validate() const {
   if (!(stagnation_tolerance >= 0.0 && stagnation_tolerance < 1.0))
     refuse_option("ga", "stagnation_tolerance", format_real(stagnation_tolerance),
                   "a number in [0, 1)");
+  if (frame != "principal" && frame != "box")
+    refuse_option("ga", "frame", "'" + frame + "'", "'principal' or 'box'");
+  if (frame_interval < 1)
+    refuse_option("ga", "frame_interval", std::to_string(frame_interval), "at least 1");
+  if (!(frame_share > 0.0 && frame_share <= 1.0))
+    refuse_option("ga", "frame_share", format_real(frame_share), "a number in (0, 1]");
+  if (!(frame_margin >= 0.0 && std::isfinite(frame_margin)))
+    refuse_option("ga", "frame_margin", format_real(frame_margin), "a finite number >= 0");
   if (restart_rule != "spread" && restart_rule != "centred")
     refuse_option("ga", "restart_rule", "'" + restart_rule + "'", "'spread' or 'centred'");
   if (archive_size < 1)

@@ -55,23 +55,33 @@
 // basin, and the elite would take it over within a few generations. The best design of the
 // whole run is the evaluator's, whatever the line.
 //
-// Defaults, measured on robot-apr20-case1 at a budget of 100000 (median best, with the 3rd and
-// 9th of the 11 sorted values as quartiles): Gray coding 10.7 N against 25 N for plain binary
-// (elites 1, centred rule); elites = 10 with a restart when 20 generations gain less than 1 %,
-// where elites = 1 and a 1e-6 tolerance let the population creep for the whole budget. Restart
-// rules: "centred" with restart_shrink = 0.7 (the earlier default) 4.46 N (0.85, 7.3) on seeds
-// 1..11, 4.15 N (2.4, 11.2) on seeds 12..22, 5.4 N on seeds 1..88; "spread" with the defaults
-// (archive_size 100, restart_margin 0.5, restart_shrink 0.5) 3.61 N (2.7, 14.2), 3.61 N (2.4,
-// 17.8) and 6.2 N. No setting tried (archive 5..200, margin 0..4, least factor 0.1..0.85,
-// stagnation 5..50 generations and 1e-3..0.05, population 30..200, elites 1..20, tolerance
-// 1e-3..1e-7) brought the median clearly below the paper's 3.15 N on both seed sets; the
-// spread between seeds (quartiles a factor 4 apart) is larger than any difference between
-// rules. Most of the budget goes to creeping along the problem's narrow curved valley, which a
-// binary-coded GA follows one coordinate at a time; a restart's population, new and random,
-// is soon taken over by the elite, so the restart mainly refines the coding's resolution. The
-// "spread" rule is the default because it is the paper's, not because it measured better.
-// (Most of the sweeps archived every evaluated design, not the elites; that version was no
-// better on the robot and cost 55 ns more per evaluation on sphere-10.)
+// The principal frame (`frame` = "principal", the default; ga_frame.hpp). The paper's GA codes
+// the design variables themselves ("box": `frame` = "box"). On the robot problem the good
+// designs lie in a narrow curved valley (l01 close to l1T(lx1, ly1), and likewise for spring
+// 2), and a bit operator on one variable moves across it, not along it. So every
+// `frame_interval` generations the frame is fitted to the population (principal_frame(): the
+// best `frame_share` of it give the axes, the whole population the intervals, widened by
+// `frame_margin`), and every design is coded again in it; the designs, their values and the
+// elites stay. Each coordinate's coding then spans the population's own range along that axis,
+// with the same relative tolerance, so the resolution follows the population as it contracts.
+// The frame goes back to the box at every restart, where the restart rules above apply (with
+// the current population's range of each variable as the current interval).
+//
+// Defaults, measured on robot-apr20-case1 at a budget of 100000 (median best over seeds 1..11,
+// then 12..22, then 1..44, with `gfobench solve --seed K`):
+// - box frame: Gray coding 10.7 N against 25 N for plain binary (elites 1, centred rule);
+//   elites = 10 with a restart when 20 generations gain less than 1 %; restart rules
+//   "centred" (shrink 0.7) 4.46 / 4.15 N, "spread" (archive_size 100, restart_margin 0.5,
+//   restart_shrink 0.5) 3.61 / 3.61 / 5.23 N. About 130 settings of the box frame's options
+//   never brought the median clearly below the paper's 3.15 N.
+// - principal frame: 0.041 / 0.0087 / 0.027 N with frame_interval 20 (5: 6e-5 / 6e-5 / 2e-5 N;
+//   30: 0.94 / 2.8 / 1.7 N), frame_share 0.5, frame_margin 0.6 (0.25 lets the population
+//   collapse, 14 N; 1: 1.3 N). Interval 20 rather than 5 keeps the cost of refitting (about
+//   24 us a fit) and of decoding in a rotated frame near 150 ns per evaluation on sphere-10.
+// - The price: functions that are separable along the variables are solved far better in the
+//   box frame, which searches one variable at a time (median over seeds 1..11 at 100000,
+//   principal against box: rastrigin-10 7.0 against 2e-5, schwefel-10 237 against 6e-4;
+//   also rosenbrock-10 2.3 against 0.57); there `frame=box` is the better setting.
 //
 // The solver never stops by itself: the evaluator's budget, target or time limit ends the run.
 // No allocation happens in the generation loop; all randomness comes from one gfo::Rng.
@@ -97,6 +107,10 @@ struct GaOptions {
   std::string selection = "tournament";   // "tournament" or "roulette" (linear rank weights)
   long long tournament_size = 2;          // designs compared per tournament
   long long elites = 10;                  // best designs passed unchanged to the next generation
+  std::string frame = "principal";        // "principal" or "box" (the paper's): what is coded
+  long long frame_interval = 20;          // generations between two fits of the principal frame
+  double frame_share = 0.5;               // best share of the population that sets its axes
+  double frame_margin = 0.6;              // widening of the population's range along each axis
   long long stagnation_generations = 20;  // generations without improvement before a restart
   double stagnation_tolerance = 1e-2;     // relative improvement of the best that counts as one
   std::string restart_rule = "spread";    // "spread" (archive's range) or "centred" (on the best)

@@ -122,8 +122,7 @@ TEST(GaCrossover, PreservesTheBitsAtEveryPosition) {
       const auto bit = [k](std::uint64_t v) { return (v >> k) & 1; };
       ASSERT_EQ(bit(a) + bit(b), bit(child_a) + bit(child_b)) << "position " << k;
       // Above the cut (the first `cut` bits) each child keeps its own parent's bit.
-      if (k >= bits - cut) ASSERT_EQ(bit(child_a), bit(a));
-      if (k < bits - cut) ASSERT_EQ(bit(child_a), bit(b));
+      ASSERT_EQ(bit(child_a), k >= bits - cut ? bit(a) : bit(b)) << "position " << k;
     }
   }
 }
@@ -337,6 +336,11 @@ TEST(GaOptions, EachBadOptionIsRefusedByName) {
   expect_refused("restart_rule", "random");
   expect_refused("archive_size", "0");
   expect_refused("restart_margin", "-0.5");
+  expect_refused("frame", "rotated");
+  expect_refused("frame_interval", "0");
+  expect_refused("frame_share", "0");
+  expect_refused("frame_share", "1.5");
+  expect_refused("frame_margin", "-1");
 }
 
 TEST(GaOptions, ValidateNamesTheField) {
@@ -419,6 +423,52 @@ TEST(GaRuns, SurvivesUndefinedValues) {
   const RunResult result = solve(problem, ga, options);
   EXPECT_EQ(result.termination, Termination::budget_exhausted) << result.message;
   EXPECT_LT(result.best_f, 1e-6);
+}
+
+// A narrow valley along the diagonal, f = (x1 + x2 - 1)^2 / 2 + 1e6 (x1 - x2)^2 / 2, with its
+// minimum 0 at (0.5, 0.5): along the design variables each step must move both coordinates
+// together. In the principal frame, one coordinate runs along the valley.
+Problem diagonal_valley() {
+  Problem problem;
+  problem.id = "diagonal-valley";
+  problem.variables = plain_variables(2);
+  problem.lower = {-3.0, -3.0};
+  problem.upper = {3.0, 3.0};
+  problem.objective = [](std::span<const double> x) {
+    const double along = x[0] + x[1] - 1.0, across = x[0] - x[1];
+    return 0.5 * along * along + 0.5e6 * across * across;
+  };
+  return problem;
+}
+
+// The principal frame reaches the valley's minimum; the box frame, with the same budget and
+// seeds, ends far higher on some seeds.
+TEST(GaRuns, ThePrincipalFrameFollowsARotatedValley) {
+  RunOptions options;
+  options.budget = 20000;
+  double worst_principal = 0.0, worst_box = 0.0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    options.seed = seed;
+    GaOptions principal;
+    principal.frame_interval = 5;
+    GaOptions box = principal;
+    box.frame = "box";
+    const RunResult result = solve(diagonal_valley(), GeneticAlgorithm(principal), options);
+    EXPECT_LT(result.best_f, 1e-6) << "seed " << seed;
+    EXPECT_NEAR(result.best_x[0], 0.5, 1e-3) << "seed " << seed;
+    EXPECT_NEAR(result.best_x[1], 0.5, 1e-3) << "seed " << seed;
+    worst_principal = std::max(worst_principal, result.best_f);
+    worst_box =
+        std::max(worst_box, solve(diagonal_valley(), GeneticAlgorithm(box), options).best_f);
+  }
+  EXPECT_GT(worst_box, 10.0 * worst_principal);
+}
+
+// Determinism also holds while the frame is refitted every generation.
+TEST(GaRuns, SameSeedSameRunInThePrincipalFrame) {
+  const ParameterMap options = {{"frame_interval", "1"}};
+  testing::expect_identical_runs(run("hartmann-6", options, 3000, 5),
+                                 run("hartmann-6", options, 3000, 5));
 }
 
 }  // namespace
