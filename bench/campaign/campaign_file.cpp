@@ -295,8 +295,11 @@ CampaignSpec default_campaign() {
     spec.repetitions.push_back(r);
   for (int c = 1; c <= 4; ++c)
     spec.problems.push_back("robot-apr20-case" + std::to_string(c));
-  for (const auto& info : solver_infos())
+  for (const auto& info : solver_infos()) {
     spec.solvers.push_back({info.id, info.id, {}});
+    // Beside the ga, the paper's own coding of the design variables (see solvers/ga.hpp).
+    if (info.id == "ga") spec.solvers.push_back({"ga-box", "ga", {{"frame", "box"}}});
+  }
   // Coarse targets show which methods get anywhere. Then Table 2 of Segla et al. (1998): the
   // published fav for cases 1 (3.15 N) and 4 (46.09412 N); where the paper withholds it, Table
   // 2's design evaluated by our model, rounded up (case 2: 0.8545 N, case 3: 4.2903 N). The finer

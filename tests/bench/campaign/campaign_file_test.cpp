@@ -151,7 +151,13 @@ TEST(DefaultCampaign, PrintsAsAFileThatReadsBackToTheSameCampaign) {
 TEST(DefaultCampaign, RobotCasesEverySolverAndThePublishedValues) {
   const CampaignSpec spec = default_campaign();
   EXPECT_EQ(spec.problems.size(), 4u);
-  EXPECT_EQ(spec.solvers.size(), solver_infos().size());
+  // Every registered solver with its defaults, and the ga in the paper's box frame.
+  EXPECT_EQ(spec.solvers.size(), solver_infos().size() + 1);
+  const auto box = std::find_if(spec.solvers.begin(), spec.solvers.end(),
+                                [](const SolverEntry& entry) { return entry.label == "ga-box"; });
+  ASSERT_NE(box, spec.solvers.end());
+  EXPECT_EQ(box->id, "ga");
+  EXPECT_EQ(box->options.at("frame"), "box");
   EXPECT_EQ(spec.repetitions.size(), 11u);
   // Segla et al. (1998), Table 2: fav = 3.15 N (case 1), 46.09412 N (case 4).
   const auto& case1 = spec.targets.at("robot-apr20-case1");
