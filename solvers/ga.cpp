@@ -251,7 +251,7 @@ class Run {
   }
 
   // The "principal" coding (ga_frame.hpp): fits the frame to the current population, its best
-  // `frame_designs` designs giving the axes, and codes every design again in it, at the nearest
+  // `frame_share` giving the axes, and codes every design again in it, at the nearest
   // grid point of the new codings. The designs, their values and the elites stay as they are.
   void update_frame() {
     const auto best = std::clamp<std::size_t>(
@@ -261,10 +261,7 @@ class Run {
     for (std::size_t i = 0; i < size_; ++i)
       order_[i] = i;
     std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(best),
-                      order_.end(), [this](std::size_t a, std::size_t b) {
-                        return current_.values[a] < current_.values[b] ||
-                               (current_.values[a] == current_.values[b] && a < b);
-                      });
+                      order_.end(), [this](std::size_t a, std::size_t b) { return better(a, b); });
     for (std::size_t r = 0; r < size_; ++r) {
       const double* xr = x(current_, order_[r]);
       for (std::size_t k = 0; k < n_; ++k)
@@ -288,13 +285,8 @@ class Run {
   void leave_frame() {
     if (!rotated_) return;
     rotated_ = false;
-    for (std::size_t k = 0; k < n_; ++k) {
-      lower_[k] = upper_[k] = current_.x[k];
-      for (std::size_t i = 1; i < size_; ++i) {
-        lower_[k] = std::min(lower_[k], current_.x[i * n_ + k]);
-        upper_[k] = std::max(upper_[k], current_.x[i * n_ + k]);
-      }
-    }
+    for (std::size_t k = 0; k < n_; ++k)
+      variable_range(current_.x, size_, k, lower_[k], upper_[k]);
   }
 
   // Random codes (uniform bits straight from the generator) for rows first.. of p.
@@ -360,13 +352,21 @@ class Run {
                    archive_heap_.begin() + static_cast<std::ptrdiff_t>(archive_count_), worse);
   }
 
-  // The least and greatest value of variable j over the archived designs.
-  void archive_range(std::size_t j, double& low, double& high) const {
-    low = high = archive_x_[j];
-    for (std::size_t k = 1; k < archive_count_; ++k) {
-      low = std::min(low, archive_x_[k * n_ + j]);
-      high = std::max(high, archive_x_[k * n_ + j]);
+  // The least and greatest value of variable j over `rows` designs stored row by row
+  // (rows >= 1).
+  void variable_range(const std::vector<double>& designs, std::size_t rows, std::size_t j,
+                      double& low, double& high) const {
+    low = high = designs[j];
+    for (std::size_t k = 1; k < rows; ++k) {
+      low = std::min(low, designs[k * n_ + j]);
+      high = std::max(high, designs[k * n_ + j]);
     }
+  }
+
+  // Row a of the current population ranks before row b: lower value, then lower index.
+  bool better(std::size_t a, std::size_t b) const {
+    return current_.values[a] < current_.values[b] ||
+           (current_.values[a] == current_.values[b] && a < b);
   }
 
   bool improves_on(double reference) const {
@@ -401,10 +401,7 @@ class Run {
   void sort_order() {
     for (std::size_t i = 0; i < size_; ++i)
       order_[i] = i;
-    const auto better = [this](std::size_t a, std::size_t b) {
-      return current_.values[a] < current_.values[b] ||
-             (current_.values[a] == current_.values[b] && a < b);
-    };
+    const auto better = [this](std::size_t a, std::size_t b) { return this->better(a, b); };
     if (roulette_) {
       std::sort(order_.begin(), order_.end(), better);
     } else {
@@ -491,7 +488,7 @@ class Run {
       const double floor_width = options_.min_width * (box_upper_[j] - box_lower_[j]);
       if (zoom && spread_) {
         double low = 0.0, high = 0.0;
-        archive_range(j, low, high);
+        variable_range(archive_x_, archive_count_, j, low, high);
         ga::spread_interval(low, high, lower_[j], upper_[j], options_.restart_margin,
                             options_.restart_shrink, floor_width, box_lower_[j], box_upper_[j],
                             lower_[j], upper_[j]);
