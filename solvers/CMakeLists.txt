@@ -2,6 +2,7 @@ add_library(gfo_solvers
   evaluator.cpp
   ga.cpp
   ga_frame.cpp
+  geometric.cpp
   mc.cpp
   mc_reduce.cpp
   nlopt_solver.cpp
@@ -12,7 +13,6 @@ add_library(gfo_solvers
 )
 add_library(gfo::solvers ALIAS gfo_solvers)
 target_link_libraries(gfo_solvers PUBLIC gfo::problems NLopt::nlopt nlohmann_json::nlohmann_json)
-target_link_libraries(gfo_solvers PRIVATE Eigen3::Eigen)
 target_link_libraries(gfo_solvers PRIVATE Eigen3::Eigen)
 # Eigen's eigensolver, compiled for AVX-512 by GCC 12, draws false "may be used uninitialized"
 # warnings from inside Eigen's packet kernels.

@@ -16,20 +16,58 @@ Evaluator::Evaluator(const Problem& problem, const StopRules& rules)
     : problem_(problem), rules_(rules), start_(Clock::now()), g_scratch_(problem.num_constraints) {
   if (!problem_.objective)
     throw std::invalid_argument("problem '" + problem_.id + "' has no objective");
+  for (std::size_t i = 0; i < kTiledPoints; ++i) {
+    tiled_lower_.insert(tiled_lower_.end(), problem.lower.begin(), problem.lower.end());
+    tiled_upper_.insert(tiled_upper_.end(), problem.upper.begin(), problem.upper.end());
+  }
 }
 
-void check_point(const Problem& problem, std::span<const double> x) {
+namespace {
+
+// The error of check_point, out of its way: building the messages would otherwise make the
+// check, which runs for every evaluation, save and restore registers every time.
+[[noreturn, gnu::cold, gnu::noinline]] void refuse_point(const Problem& problem,
+                                                         std::span<const double> x) {
   if (x.size() != problem.dimension())
     throw std::invalid_argument("point of size " + std::to_string(x.size()) +
                                 " given to problem '" + problem.id + "'; expected " +
                                 std::to_string(problem.dimension()));
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!(x[i] >= problem.lower[i] && x[i] <= problem.upper[i]))
-      throw std::invalid_argument(
-          "coordinate " + std::to_string(i + 1) + " = " + format_real(x[i]) +
-          " is outside the box [" + format_real(problem.lower[i]) + ", " +
-          format_real(problem.upper[i]) + "] of problem '" + problem.id + "'");
+  std::size_t i = 0;
+  while (x[i] >= problem.lower[i] && x[i] <= problem.upper[i])
+    ++i;
+  throw std::invalid_argument("coordinate " + std::to_string(i + 1) + " = " + format_real(x[i]) +
+                              " is outside the box [" + format_real(problem.lower[i]) + ", " +
+                              format_real(problem.upper[i]) + "] of problem '" + problem.id + "'");
+}
+
+}  // namespace
+
+void check_point(const Problem& problem, std::span<const double> x) {
+  if (x.size() != problem.dimension()) refuse_point(problem, x);
+  // Every coordinate is compared, without a branch per coordinate.
+  const double* lower = problem.lower.data();
+  const double* upper = problem.upper.data();
+  int inside = 1;
+#pragma omp simd reduction(& : inside)
+  for (std::size_t i = 0; i < x.size(); ++i)
+    inside &= static_cast<int>(x[i] >= lower[i]) & static_cast<int>(x[i] <= upper[i]);
+  if (inside == 0) refuse_point(problem, x);
+}
+
+void Evaluator::check_points(std::span<const double> xs, std::size_t count) const {
+  const std::size_t n = dimension(), tile = kTiledPoints * n;
+  std::size_t i = 0;
+  for (; i + kTiledPoints <= count; i += kTiledPoints) {
+    const double* x = xs.data() + i * n;
+    int inside = 1;
+#pragma omp simd reduction(& : inside)
+    for (std::size_t k = 0; k < tile; ++k)
+      inside &=
+          static_cast<int>(x[k] >= tiled_lower_[k]) & static_cast<int>(x[k] <= tiled_upper_[k]);
+    if (inside == 0) break;  // the points one by one find the culprit
   }
+  for (; i < count; ++i)
+    check_point(problem_, xs.subspan(i * n, n));
 }
 
 void Evaluator::check_budget() {
@@ -89,8 +127,7 @@ void Evaluator::evaluate_batch(std::span<const double> xs, std::span<double> val
                                 problem_.id + "'; expected " + std::to_string(values.size() * n));
   check_budget();
   const std::size_t count = std::min<std::uint64_t>(values.size(), remaining());
-  for (std::size_t i = 0; i < count; ++i)
-    check_point(problem_, xs.subspan(i * n, n));
+  check_points(xs, count);
 
   const auto points = xs.first(count * n);
   const auto out = values.first(count);

@@ -89,6 +89,8 @@ class Evaluator {
   using Clock = std::chrono::steady_clock;
 
   void check_budget();
+  // check_point for each of `count` points stored row by row.
+  void check_points(std::span<const double> xs, std::size_t count) const;
   // Books one evaluated point; returns the value the solver sees.
   double record(std::span<const double> x, double f, std::span<const double> g);
   void check_after_evaluation();
@@ -102,6 +104,10 @@ class Evaluator {
   std::vector<TracePoint> trace_;
   double objective_seconds_ = 0.0;
   std::vector<double> g_scratch_;
+  // The bounds repeated for kTiledPoints points, so that a batch's points are checked
+  // kTiledPoints at a time in one flat comparison.
+  static constexpr std::size_t kTiledPoints = 8;
+  std::vector<double> tiled_lower_, tiled_upper_;
   std::vector<std::vector<double>> recorded_points_;
   std::optional<StopReason> stop_reason_;
 };

@@ -36,8 +36,14 @@ std::uint64_t to_gray(std::uint64_t binary) {
 }
 
 std::uint64_t from_gray(std::uint64_t gray) {
-  for (int shift = 1; shift < 64; shift <<= 1)
-    gray ^= gray >> shift;
+  // Each bit becomes the parity of itself and all bits above it: the prefix XOR in six steps,
+  // written out so that loops over codes vectorise.
+  gray ^= gray >> 1;
+  gray ^= gray >> 2;
+  gray ^= gray >> 4;
+  gray ^= gray >> 8;
+  gray ^= gray >> 16;
+  gray ^= gray >> 32;
   return gray;
 }
 
@@ -54,6 +60,30 @@ double decode(const Coding& coding, std::uint64_t code) {
   if (coding.gray) code = from_gray(code);
   const double x = std::min(coding.lower + static_cast<double>(code) * coding.step, coding.upper);
   return code == coding.max_code() ? coding.upper : x;  // exact, whatever the rounding of step
+}
+
+void decode_column(const Coding& coding, const std::uint64_t* codes, std::size_t stride,
+                   std::size_t count, double* x) {
+  // decode() for each code, with the coding's fields in registers and no branch on the coding
+  // inside the loop, so that it vectorises.
+  // The grid index is compared as a double, which is exact (kMaxBits <= 52) and lets the
+  // selection vectorise.
+  const double lower = coding.lower, upper = coding.upper, step = coding.step;
+  const auto last = static_cast<double>(coding.max_code());
+  const auto at = [lower, upper, step, last](std::uint64_t code) {
+    const auto index = static_cast<double>(code);
+    const double x = std::min(lower + index * step, upper);
+    return index == last ? upper : x;
+  };
+  if (coding.gray) {
+#pragma omp simd
+    for (std::size_t r = 0; r < count; ++r)
+      x[r] = at(from_gray(codes[r * stride]));
+  } else {
+#pragma omp simd
+    for (std::size_t r = 0; r < count; ++r)
+      x[r] = at(codes[r * stride]);
+  }
 }
 
 void spread_interval(double archive_min, double archive_max, double lower, double upper,
@@ -75,25 +105,33 @@ void crossover(std::uint64_t parent_a, std::uint64_t parent_b, int bits, int cut
   child_b = (parent_b & ~tail) | (parent_a & tail);
 }
 
-BitMutation::BitMutation(double probability)
-    : probability_(probability), log_keep_(std::log1p(-probability)) {}
+BitMutation::BitMutation(double probability) : probability_(probability) {
+  if (probability > 0.0 && probability < 1.0) gap_distribution_.emplace(probability);
+}
 
 std::uint64_t BitMutation::next_gap(Rng& rng) const {
   if (probability_ >= 1.0) return 0;
   if (probability_ <= 0.0) return std::numeric_limits<std::uint64_t>::max();
-  // Inversion of the geometric distribution: P(gap >= k) = (1 - p)^k. 1 - uniform() is in (0, 1].
-  const double gap = std::floor(std::log(1.0 - rng.uniform()) / log_keep_);
-  return gap >= 1.8e19 ? std::numeric_limits<std::uint64_t>::max()
-                       : static_cast<std::uint64_t>(gap);
+  return (*gap_distribution_)(rng);
+}
+
+void BitMutation::index_bits(std::span<const int> bits) {
+  if (std::equal(bits.begin(), bits.end(), indexed_bits_.begin(), indexed_bits_.end())) return;
+  indexed_bits_.assign(bits.begin(), bits.end());  // allocates when the coding changes only
+  first_bit_.resize(bits.size() + 1);
+  first_bit_[0] = 0;
+  bit_place_.clear();
+  for (std::size_t j = 0; j < bits.size(); ++j) {
+    first_bit_[j + 1] = first_bit_[j] + static_cast<std::uint64_t>(bits[j]);
+    for (int b = 0; b < bits[j]; ++b)
+      bit_place_.push_back({static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(b)});
+  }
 }
 
 void BitMutation::apply(std::span<std::uint64_t> codes, std::span<const int> bits, Rng& rng) {
   constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
+  index_bits(bits);
   const std::size_t n = bits.size();
-  first_bit_.resize(n + 1);  // allocates on the first call only
-  first_bit_[0] = 0;
-  for (std::size_t j = 0; j < n; ++j)
-    first_bit_[j + 1] = first_bit_[j] + static_cast<std::uint64_t>(bits[j]);
   const std::uint64_t row_bits = first_bit_[n];
   const std::uint64_t rows = codes.size() / n;
   const std::uint64_t total = rows * row_bits + first_bit_[codes.size() - rows * n];
@@ -115,11 +153,8 @@ void BitMutation::apply(std::span<std::uint64_t> codes, std::span<const int> bit
       ++row;
       row_start += row_bits;
     }
-    const std::uint64_t offset = position - row_start;
-    std::size_t j = 0;
-    while (first_bit_[j + 1] <= offset)
-      ++j;
-    codes[row * n + j] ^= std::uint64_t{1} << (offset - first_bit_[j]);
+    const BitPlace place = bit_place_[position - row_start];
+    codes[row * n + place.variable] ^= std::uint64_t{1} << place.bit;
     const std::uint64_t next = next_gap(local);
     position = next >= kNever - position ? kNever : position + 1 + next;
   }
@@ -227,11 +262,9 @@ class Run {
     }
     // Both scratch arrays hold the batch coordinate by coordinate (see Frame::to_box_units).
     const std::size_t rows = size_ - first;
-    for (std::size_t i = first; i < size_; ++i) {
-      const std::uint64_t* c = codes(p, i);
-      for (std::size_t j = 0; j < n_; ++j)
-        unit_coordinates_[j * rows + (i - first)] = ga::decode(codings_[j], c[j]);
-    }
+    for (std::size_t j = 0; j < n_; ++j)
+      ga::decode_column(codings_[j], codes(p, first) + j, n_, rows,
+                        unit_coordinates_.data() + j * rows);
     frame_.to_box_units(std::span(unit_coordinates_).first(rows * n_),
                         std::span(unit_designs_).first(rows * n_));
     for (std::size_t i = first; i < size_; ++i) {
@@ -416,9 +449,11 @@ class Run {
   // Offers the current population's elites (at least its best design) to the archive.
   // Offering only these, once per generation, rather than every child keeps the archive's cost
   // a fraction of the generation's.
+  // The first offered_rows_ rows are the last generation's elites, offered already; offering
+  // them again could change nothing, since the archive's threshold only falls.
   void archive_elites() {
     for (std::size_t e = 0; e < std::max<std::size_t>(elites_, 1); ++e)
-      archive(x(current_, order_[e]), current_.values[order_[e]]);
+      if (order_[e] >= offered_rows_) archive(x(current_, order_[e]), current_.values[order_[e]]);
   }
 
   void next_generation() {
@@ -462,6 +497,7 @@ class Run {
     mutation_.apply(std::span(next_.codes).subspan(elites_ * n_, children * n_), bits_, rng_);
     decode_rows(next_, elites_);
     std::swap(current_, next_);
+    offered_rows_ = spread_ ? elites_ : 0;
     evaluate(current_, elites_);
   }
 
@@ -511,6 +547,7 @@ class Run {
     // below is its first entry.
     archive_count_ = 0;
     if (spread_ && std::isfinite(best_value_) && zoom) archive(best_x_.data(), best_value_);
+    offered_rows_ = 0;
     std::size_t first = 0;
     if (std::isfinite(best_value_) && zoom) {
       std::uint64_t* c = codes(current_, 0);
@@ -557,6 +594,7 @@ class Run {
   std::vector<double> archive_values_;
   std::vector<std::size_t> archive_heap_;  // slots 0..archive_count_ - 1, worst value first
   std::size_t archive_count_ = 0;
+  std::size_t offered_rows_ = 0;  // see archive_elites()
   bool roulette_;
   bool gray_;
   double best_value_ = std::numeric_limits<double>::infinity();

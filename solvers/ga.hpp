@@ -88,10 +88,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "solvers/geometric.hpp"
 #include "solvers/random.hpp"
 #include "solvers/solver.hpp"
 
@@ -108,7 +110,7 @@ struct GaOptions {
   long long tournament_size = 2;          // designs compared per tournament
   long long elites = 10;                  // best designs passed unchanged to the next generation
   std::string frame = "principal";        // "principal" or "box" (the paper's): what is coded
-  long long frame_interval = 20;          // generations between two fits of the principal frame
+  long long frame_interval = 10;          // generations between two fits of the principal frame
   double frame_share = 0.5;               // best share of the population that sets its axes
   double frame_margin = 0.6;              // widening of the population's range along each axis
   long long stagnation_generations = 20;  // generations without improvement before a restart
@@ -164,6 +166,9 @@ std::uint64_t encode(const Coding& coding, double x);
 // lower + c * step for the grid index c of `code`, never above upper. Requires code <=
 // coding.max_code().
 double decode(const Coding& coding, std::uint64_t code);
+// x[r] = decode(coding, codes[r * stride]) for r < count.
+void decode_column(const Coding& coding, const std::uint64_t* codes, std::size_t stride,
+                   std::size_t count, double* x);
 
 // The "spread" restart rule for one variable (see the header comment): the interval of width
 // w = max((1 + 2 margin) (archive_max - archive_min), least_factor (upper - lower), floor_width)
@@ -181,22 +186,31 @@ void crossover(std::uint64_t parent_a, std::uint64_t parent_b, int bits, int cut
 
 // Flips each bit of a run of codes independently with a fixed probability. The codes are read
 // as one long bit string, variable after variable (codes[i] has bits[i % bits.size()] bits), and
-// the distance to the next flipped bit is drawn from the geometric distribution, so the cost is
-// one logarithm per flip rather than one random draw per bit. The distance left over carries
-// from one call to the next, so splitting a string into calls changes nothing.
+// the distance to the next flipped bit is drawn from the geometric distribution (Geometric), so
+// the cost is per flip rather than per bit. The distance left over carries from one call to the
+// next, so splitting a string into calls changes nothing.
 class BitMutation {
  public:
   explicit BitMutation(double probability);
   void apply(std::span<std::uint64_t> codes, std::span<const int> bits, Rng& rng);
 
  private:
+  struct BitPlace {
+    std::uint32_t variable;
+    std::uint32_t bit;
+  };
+
   std::uint64_t next_gap(Rng& rng) const;
+  // Rebuilds first_bit_ and bit_place_ when `bits` differs from the last call's.
+  void index_bits(std::span<const int> bits);
 
   double probability_;
-  double log_keep_;                       // log(1 - probability)
-  std::uint64_t gap_ = 0;                 // bits to leave before the next flip
-  std::vector<std::uint64_t> first_bit_;  // of each variable within a row of codes
+  std::optional<Geometric> gap_distribution_;  // for 0 < probability < 1
+  std::uint64_t gap_ = 0;                      // bits to leave before the next flip
   bool gap_drawn_ = false;
+  std::vector<int> indexed_bits_;
+  std::vector<std::uint64_t> first_bit_;  // of each variable within a row of codes
+  std::vector<BitPlace> bit_place_;       // of each bit of a row: its variable and position
 };
 
 }  // namespace ga

@@ -19,20 +19,41 @@ Frame Frame::box(std::size_t n) {
   return frame;
 }
 
-// The inner loop runs over the designs, which are contiguous in this layout, so that it
-// vectorises and no design's sum waits for its own previous step.
+// Blocks of kRows designs by kOutputs components: the block's sums stay in registers while
+// the coordinates stream past, one vector of kRows designs per coordinate, instead of every
+// component being loaded and stored again for each coordinate. Each sum runs over j in order,
+// so every design gets the same digits, whatever block it falls in.
 void Frame::to_box_units(std::span<const double> u, std::span<double> z) const {
+  constexpr std::size_t kRows = 8, kOutputs = 8;
   const std::size_t n = dimension, rows = u.size() / n;
-  for (std::size_t k = 0; k < n; ++k)
-    std::fill_n(z.begin() + static_cast<std::ptrdiff_t>(k * rows), rows, origin[k]);
-  for (std::size_t j = 0; j < n; ++j) {
-    const double* uj = u.data() + j * rows;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double a = basis[j * n + k];
-      double* zk = z.data() + k * rows;
+  const std::size_t blocked_rows = rows - rows % kRows;
+  for (std::size_t k0 = 0; k0 < n; k0 += kOutputs) {
+    const std::size_t outputs = std::min(kOutputs, n - k0);
+    for (std::size_t r0 = 0; r0 < blocked_rows; r0 += kRows) {
+      double sum[kOutputs][kRows];
+      for (std::size_t o = 0; o < kOutputs; ++o)
+        for (std::size_t r = 0; r < kRows; ++r)
+          sum[o][r] = o < outputs ? origin[k0 + o] : 0.0;
+      for (std::size_t j = 0; j < n; ++j) {
+        const double* uj = u.data() + j * rows + r0;
+        const double* a = basis.data() + j * n + k0;
+        for (std::size_t o = 0; o < kOutputs; ++o) {
+          const double ajk = o < outputs ? a[o] : 0.0;
 #pragma omp simd
-      for (std::size_t r = 0; r < rows; ++r)
-        zk[r] += a * uj[r];
+          for (std::size_t r = 0; r < kRows; ++r)
+            sum[o][r] += ajk * uj[r];
+        }
+      }
+      for (std::size_t o = 0; o < outputs; ++o)
+        std::copy_n(sum[o], kRows, z.begin() + static_cast<std::ptrdiff_t>((k0 + o) * rows + r0));
+    }
+  }
+  for (std::size_t r = blocked_rows; r < rows; ++r) {
+    for (std::size_t k = 0; k < n; ++k) {
+      double sum = origin[k];
+      for (std::size_t j = 0; j < n; ++j)
+        sum += basis[j * n + k] * u[j * rows + r];
+      z[k * rows + r] = sum;
     }
   }
 }

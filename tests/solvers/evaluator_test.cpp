@@ -125,6 +125,34 @@ TEST(Evaluator, RefusesPointsOfTheWrongSizeOrOutsideTheBox) {
   EXPECT_EQ(*calls, 0);
 }
 
+// Batches are checked several points at a time: a bad point anywhere in the batch (in a full
+// group or among the last few), at either bound or NaN, is refused, named, and nothing of the
+// batch is evaluated. A point exactly on the bounds passes.
+TEST(Evaluator, RefusesABatchWithAPointOutsideTheBox) {
+  auto calls = std::make_shared<int>(0);
+  const Problem p = counting_quadratic(calls);
+  Evaluator e(p, StopRules{1000});
+  std::vector<double> good(2 * 20, 0.5), values(20);
+  good[0] = -1.0;  // on the lower bound
+  good[1] = 2.0;   // on the upper bound
+  e.evaluate_batch(good, values);
+  EXPECT_EQ(*calls, 20);
+  for (const auto& [index, value] : std::vector<std::pair<std::size_t, double>>{
+           {13 * 2 + 1, 2.0000001}, {3 * 2, -1.5}, {19 * 2, std::nan("")}}) {
+    std::vector<double> xs = good;
+    xs[index] = value;
+    try {
+      e.evaluate_batch(xs, values);
+      FAIL() << "point " << index / 2 << " was not refused";
+    } catch (const std::invalid_argument& error) {
+      const std::string expected = "coordinate " + std::to_string(index % 2 + 1) + " = ";
+      EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
+    }
+  }
+  EXPECT_EQ(*calls, 20);
+  EXPECT_EQ(e.evaluations(), 20u);
+}
+
 TEST(Evaluator, ConstrainedProblemsArePenalisedAndOnlyFeasiblePointsCanBeBest) {
   Problem p;  // minimise x subject to g = 0.5 - x <= 0: optimum 0.5
   p.id = "constrained";

@@ -70,36 +70,39 @@ TEST(GaFrame, AxesFollowTheDesignsAndIntervalsTheirRange) {
   }
 }
 
-// The axes are orthonormal, so to_coordinates undoes to_box_units, also in batches.
+// The axes are orthonormal, so to_coordinates undoes to_box_units, also in batches. The sizes
+// take the batch conversion through its blocks of designs and components and through what is
+// left over of both (11 components, 37 designs).
 TEST(GaFrame, CoordinatesAndBoxUnitsAreInverse) {
-  Rng rng(3);
-  const std::size_t n = 5, rows = 40;
-  std::vector<double> designs(n * rows);
-  for (double& v : designs)
-    v = rng.uniform();
-  std::vector<double> coordinates(n * rows);
-  const Frame frame = principal_frame(designs, n, 10, 0.6, 1e-9, coordinates);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j)
-      EXPECT_NEAR(
-          dot(std::vector<double>(frame.basis.begin() + i * n, frame.basis.begin() + i * n + n),
-              frame.basis.data() + j * n),
-          i == j ? 1.0 : 0.0, 1e-12);
-  // Batch layout: coordinate j of design r at j * rows + r.
-  std::vector<double> u(n * rows), z(n * rows), back(n);
-  for (std::size_t r = 0; r < rows; ++r)
-    for (std::size_t j = 0; j < n; ++j)
-      u[j * rows + r] = coordinates[r * n + j];
-  frame.to_box_units(u, z);
-  for (std::size_t r = 0; r < rows; ++r) {
-    std::vector<double> design(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      design[k] = z[k * rows + r];
-      EXPECT_NEAR(design[k], designs[r * n + k], 1e-12);
+  for (const auto& [n, rows] : {std::pair<std::size_t, std::size_t>{5, 40}, {11, 37}}) {
+    Rng rng(3);
+    std::vector<double> designs(n * rows);
+    for (double& v : designs)
+      v = rng.uniform();
+    std::vector<double> coordinates(n * rows);
+    const Frame frame = principal_frame(designs, n, 10 + n, 0.6, 1e-9, coordinates);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        EXPECT_NEAR(
+            dot(std::vector<double>(frame.basis.begin() + i * n, frame.basis.begin() + i * n + n),
+                frame.basis.data() + j * n),
+            i == j ? 1.0 : 0.0, 1e-12);
+    // Batch layout: coordinate j of design r at j * rows + r.
+    std::vector<double> u(n * rows), z(n * rows), back(n);
+    for (std::size_t r = 0; r < rows; ++r)
+      for (std::size_t j = 0; j < n; ++j)
+        u[j * rows + r] = coordinates[r * n + j];
+    frame.to_box_units(u, z);
+    for (std::size_t r = 0; r < rows; ++r) {
+      std::vector<double> design(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        design[k] = z[k * rows + r];
+        EXPECT_NEAR(design[k], designs[r * n + k], 1e-12) << "n " << n << " design " << r;
+      }
+      frame.to_coordinates(design, back);
+      for (std::size_t j = 0; j < n; ++j)
+        EXPECT_NEAR(back[j], coordinates[r * n + j], 1e-12);
     }
-    frame.to_coordinates(design, back);
-    for (std::size_t j = 0; j < n; ++j)
-      EXPECT_NEAR(back[j], coordinates[r * n + j], 1e-12);
   }
 }
 

@@ -91,6 +91,48 @@ TEST(GaCoding, GrayCodeNeighboursDifferInOneBit) {
   }
 }
 
+// From the definition: bit k of the index is the parity of the Gray code's bits k and above;
+// random codes of all 64 bits.
+TEST(GaCoding, GrayDecodingIsTheParityOfTheHigherBits) {
+  Rng rng(8);
+  for (int t = 0; t < 1000; ++t) {
+    const std::uint64_t gray = rng();
+    std::uint64_t index = 0;
+    for (int k = 0; k < 64; ++k)
+      index |= static_cast<std::uint64_t>(std::popcount(gray >> k) & 1) << k;
+    ASSERT_EQ(ga::from_gray(gray), index) << std::hex << gray;
+  }
+}
+
+// The batch decoding of one variable's codes, read with a stride, against decode() one code at
+// a time and against the grid lower + i (upper - lower) / (2^nb - 1); the last grid point is
+// exactly the upper bound.
+TEST(GaCoding, ColumnDecodingMatchesDecode) {
+  Rng rng(9);
+  for (const bool gray : {true, false}) {
+    for (const int bits : {1, 5, 14, 52}) {
+      ga::Coding coding = ga::make_coding(-0.3, 1.7, bits);
+      coding.gray = gray;
+      constexpr std::size_t kStride = 3, kCount = 37;
+      std::vector<std::uint64_t> codes(kStride * kCount);
+      for (auto& c : codes)
+        c = rng() & coding.max_code();
+      codes[kStride * 5] = gray ? ga::to_gray(coding.max_code()) : coding.max_code();
+      codes[kStride * 6] = 0;
+      std::vector<double> x(kCount);
+      ga::decode_column(coding, codes.data(), kStride, kCount, x.data());
+      for (std::size_t r = 0; r < kCount; ++r) {
+        const std::uint64_t code = codes[r * kStride];
+        ASSERT_EQ(x[r], ga::decode(coding, code)) << "bits " << bits << " row " << r;
+        const auto index = static_cast<double>(gray ? ga::from_gray(code) : code);
+        EXPECT_NEAR(x[r], -0.3 + index * 2.0 / static_cast<double>(coding.max_code()), 1e-15);
+      }
+      EXPECT_EQ(x[5], 1.7);
+      EXPECT_EQ(x[6], -0.3);
+    }
+  }
+}
+
 TEST(GaCrossover, ExchangesTheTailsAtTheCut) {
   // 10-bit strings a = 1111100000, b = 0101010101, cut after 3 bits: the children keep their
   // first 3 bits and take the other's last 7.
