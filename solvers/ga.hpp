@@ -69,19 +69,23 @@
 //
 // Defaults, measured on robot-apr20-case1 at a budget of 100000 (median best over seeds 1..11,
 // then 12..22, then 1..44, with `gfobench solve --seed K`):
-// - box frame: Gray coding 10.7 N against 25 N for plain binary (elites 1, centred rule);
-//   elites = 10 with a restart when 20 generations gain less than 1 %; restart rules
-//   "centred" (shrink 0.7) 4.46 / 4.15 N, "spread" (archive_size 100, restart_margin 0.5,
+// - box frame, chosen when the mutation gaps were drawn by inversion alone (the same law as
+//   Geometric's, other draws): Gray coding 10.7 N against 25 N for plain binary (elites 1,
+//   centred rule); elites = 10 with a restart when 20 generations gain less than 1 %; restart
+//   rules "centred" (shrink 0.7) 4.46 / 4.15 N, "spread" (archive_size 100, restart_margin 0.5,
 //   restart_shrink 0.5) 3.61 / 3.61 / 5.23 N. About 130 settings of the box frame's options
-//   never brought the median clearly below the paper's 3.15 N.
-// - principal frame: 0.041 / 0.0087 / 0.027 N with frame_interval 20 (5: 6e-5 / 6e-5 / 2e-5 N;
-//   30: 0.94 / 2.8 / 1.7 N), frame_share 0.5, frame_margin 0.6 (0.25 lets the population
-//   collapse, 14 N; 1: 1.3 N). Interval 20 rather than 5 keeps the cost of refitting (about
-//   24 us a fit) and of decoding in a rotated frame near 150 ns per evaluation on sphere-10.
+//   never brought the median clearly below the paper's 3.15 N. With the alias table: 3.94 /
+//   10.0 / 7.20 N.
+// - principal frame: 2.2e-4 / 7.5e-4 / 5.1e-4 N with frame_interval 10 (5: 3.5e-6 / 6.8e-5 /
+//   5.7e-5 N; 20: 0.58 / 0.037 / 0.040 N), frame_share 0.5, frame_margin 0.6 (0.25 lets the
+//   population collapse; 1 is worse, both measured at interval 20). On sphere-10 the solver's
+//   overhead is about 96 ns per evaluation at interval 20, 114 ns at 10 and 135 ns at 5 (a fit
+//   costs about 25 us; the box frame, 78 ns): 10 buys most of the quality of 5.
 // - The price: functions that are separable along the variables are solved far better in the
 //   box frame, which searches one variable at a time (median over seeds 1..11 at 100000,
-//   principal against box: rastrigin-10 7.0 against 2e-5, schwefel-10 237 against 6e-4;
-//   also rosenbrock-10 2.3 against 0.57); there `frame=box` is the better setting.
+//   principal against box): rastrigin-10 7.0 against 4e-5, schwefel-10 553 against 118,
+//   rosenbrock-10 2.5 against 1.3; there `frame=box` is the better setting. Not everywhere:
+//   ackley-10 1.2e-7 against 8.2e-3.
 //
 // The solver never stops by itself: the evaluator's budget, target or time limit ends the run.
 // No allocation happens in the generation loop; all randomness comes from one gfo::Rng.
