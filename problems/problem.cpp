@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace gfo {
 
@@ -36,8 +38,11 @@ void validate(const Problem& problem) {
 std::vector<Variable> plain_variables(std::size_t dimension) {
   std::vector<Variable> variables;
   variables.reserve(dimension);
-  for (std::size_t i = 0; i < dimension; ++i)
-    variables.push_back({"x" + std::to_string(i + 1), ""});
+  for (std::size_t i = 0; i < dimension; ++i) {
+    std::string name = "x";  // not "x" + ..., which draws a false -Wrestrict from GCC 12
+    name += std::to_string(i + 1);
+    variables.push_back({std::move(name), ""});
+  }
   return variables;
 }
 

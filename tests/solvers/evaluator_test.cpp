@@ -10,6 +10,13 @@
 namespace gfo {
 namespace {
 
+StopRules rules(std::uint64_t budget, std::optional<double> target = std::nullopt) {
+  StopRules r;
+  r.budget = budget;
+  r.target = target;
+  return r;
+}
+
 // f(x) = x1^2 + x2^2 on [-1, 2]^2, counting its calls in *calls.
 Problem counting_quadratic(std::shared_ptr<int> calls) {
   Problem p;
@@ -27,7 +34,7 @@ Problem counting_quadratic(std::shared_ptr<int> calls) {
 TEST(Evaluator, BudgetIsAHardCapAndNothingIsEvaluatedBeyondIt) {
   auto calls = std::make_shared<int>(0);
   const Problem p = counting_quadratic(calls);
-  Evaluator e(p, StopRules{3});
+  Evaluator e(p, rules(3));
   const double x[] = {1.0, 1.0};
   EXPECT_EQ(e(x), 2.0);
   e(x);
@@ -46,7 +53,7 @@ TEST(Evaluator, BudgetIsAHardCapAndNothingIsEvaluatedBeyondIt) {
 TEST(Evaluator, BatchIsTruncatedToTheRemainingBudget) {
   auto calls = std::make_shared<int>(0);
   const Problem p = counting_quadratic(calls);
-  Evaluator e(p, StopRules{5});
+  Evaluator e(p, rules(5));
   std::vector<double> xs = {1, 0, 0, 1, 1, 1, 0, 0};  // 4 points
   std::vector<double> values(4);
   e.evaluate_batch(xs, values);
@@ -61,7 +68,7 @@ TEST(Evaluator, BatchIsTruncatedToTheRemainingBudget) {
 TEST(Evaluator, TraceRecordsEveryImprovementWithItsEvaluationNumber) {
   auto calls = std::make_shared<int>(0);
   const Problem p = counting_quadratic(calls);
-  Evaluator e(p, StopRules{100});
+  Evaluator e(p, rules(100));
   for (const double v : {2.0, 1.0, 1.5, 0.5, 0.5}) {
     const double x[] = {v, 0.0};
     e(x);
@@ -78,7 +85,7 @@ TEST(Evaluator, TraceRecordsEveryImprovementWithItsEvaluationNumber) {
 TEST(Evaluator, TargetStopsRightAfterTheEvaluationThatReachesIt) {
   auto calls = std::make_shared<int>(0);
   const Problem p = counting_quadratic(calls);
-  Evaluator e(p, StopRules{100, 0.3});
+  Evaluator e(p, rules(100, 0.3));
   const double far[] = {1.0, 0.0}, near[] = {0.5, 0.0};
   e(far);
   try {
@@ -100,7 +107,7 @@ TEST(Evaluator, NonFiniteValuesAreNeverTheBest) {
   p.objective = [](std::span<const double> x) {
     return x[0] < 0 ? std::nan("") : (x[0] > 0.9 ? -INFINITY : x[0]);
   };
-  Evaluator e(p, StopRules{10});
+  Evaluator e(p, rules(10));
   const double negative[] = {-0.5}, positive[] = {0.5}, huge[] = {0.95};
   EXPECT_TRUE(std::isinf(e(negative)));
   EXPECT_FALSE(e.has_best());
@@ -113,7 +120,7 @@ TEST(Evaluator, NonFiniteValuesAreNeverTheBest) {
 TEST(Evaluator, RefusesPointsOfTheWrongSizeOrOutsideTheBox) {
   auto calls = std::make_shared<int>(0);
   const Problem p = counting_quadratic(calls);
-  Evaluator e(p, StopRules{10});
+  Evaluator e(p, rules(10));
   const double three[] = {0, 0, 0}, outside[] = {0, 2.5};
   EXPECT_THROW(e(three), std::invalid_argument);
   try {
@@ -131,7 +138,7 @@ TEST(Evaluator, RefusesPointsOfTheWrongSizeOrOutsideTheBox) {
 TEST(Evaluator, RefusesABatchWithAPointOutsideTheBox) {
   auto calls = std::make_shared<int>(0);
   const Problem p = counting_quadratic(calls);
-  Evaluator e(p, StopRules{1000});
+  Evaluator e(p, rules(1000));
   std::vector<double> good(2 * 20, 0.5), values(20);
   good[0] = -1.0;  // on the lower bound
   good[1] = 2.0;   // on the upper bound
@@ -162,7 +169,7 @@ TEST(Evaluator, ConstrainedProblemsArePenalisedAndOnlyFeasiblePointsCanBeBest) {
   p.objective = [](std::span<const double> x) { return x[0]; };
   p.num_constraints = 1;
   p.constraints = [](std::span<const double> x, std::span<double> g) { g[0] = 0.5 - x[0]; };
-  Evaluator e(p, StopRules{10});
+  Evaluator e(p, rules(10));
   const double infeasible[] = {0.25}, feasible[] = {0.75};
   EXPECT_DOUBLE_EQ(e(infeasible), 0.25 + kPenaltyWeight * 0.25);
   EXPECT_FALSE(e.has_best());
@@ -182,7 +189,7 @@ TEST(Evaluator, AThrowingObjectiveStillSpendsTheEvaluation) {
   p.lower = {0};
   p.upper = {1};
   p.objective = [](std::span<const double>) -> double { throw std::runtime_error("boom"); };
-  Evaluator e(p, StopRules{10});
+  Evaluator e(p, rules(10));
   const double x[] = {0.5};
   EXPECT_THROW(e(x), std::runtime_error);
   EXPECT_EQ(e.evaluations(), 1u);

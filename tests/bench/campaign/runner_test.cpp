@@ -123,7 +123,9 @@ TEST(Runner, EvaluationsToTargetComeFromTheTrace) {
       for (const auto& point : trial.run.trace)
         if (!first && point.best_f <= hit.target) first = point.evaluation;
       EXPECT_EQ(hit.evaluations, first);
-      if (hit.evaluations) EXPECT_LE(*hit.evaluations, trial.run.evaluations);
+      if (hit.evaluations) {
+        EXPECT_LE(*hit.evaluations, trial.run.evaluations);
+      }
     }
     // The campaign runs each trial's whole budget (no target stops it).
     EXPECT_EQ(trial.run.evaluations, 1500u);

@@ -72,7 +72,9 @@ TEST(Compare, TwoRunsOfTheSameCampaignShowNoRegression) {
     EXPECT_EQ(p.identical_trials, 10u) << p.problem << " / " << p.solver;
     EXPECT_FALSE(p.options_differ);
     for (const auto& m : p.measures) {
-      if (m.kind == MeasureKind::quality) EXPECT_DOUBLE_EQ(m.test.p_value, 1.0) << m.measure;
+      if (m.kind == MeasureKind::quality) {
+        EXPECT_DOUBLE_EQ(m.test.p_value, 1.0) << m.measure;
+      }
       EXPECT_FALSE(m.regression) << p.problem << " / " << p.solver << " " << m.measure;
     }
   }
