@@ -64,10 +64,10 @@ double decode(const Coding& coding, std::uint64_t code) {
 
 void decode_column(const Coding& coding, const std::uint64_t* codes, std::size_t stride,
                    std::size_t count, double* x) {
-  // decode() for each code, with the coding's fields in registers and no branch on the coding
-  // inside the loop, so that it vectorises.
-  // The grid index is compared as a double, which is exact (kMaxBits <= 52) and lets the
-  // selection vectorise.
+  // decode() for each code, written so that the loop vectorises: the coding's fields are
+  // hoisted, and the grid index is compared with the last one as a double (exact, since
+  // kMaxBits <= 52), a selection the vectoriser handles where it does not handle the integer
+  // comparison.
   const double lower = coding.lower, upper = coding.upper, step = coding.step;
   const auto last = static_cast<double>(coding.max_code());
   const auto at = [lower, upper, step, last](std::uint64_t code) {
@@ -497,7 +497,7 @@ class Run {
     mutation_.apply(std::span(next_.codes).subspan(elites_ * n_, children * n_), bits_, rng_);
     decode_rows(next_, elites_);
     std::swap(current_, next_);
-    offered_rows_ = spread_ ? elites_ : 0;
+    offered_rows_ = elites_;
     evaluate(current_, elites_);
   }
 

@@ -21,8 +21,8 @@ Frame Frame::box(std::size_t n) {
 
 // Blocks of kRows designs by kOutputs components: the block's sums stay in registers while
 // the coordinates stream past, one vector of kRows designs per coordinate, instead of every
-// component being loaded and stored again for each coordinate. Each sum runs over j in order,
-// so every design gets the same digits, whatever block it falls in.
+// component being loaded and stored again for each coordinate. Each component's sum runs over
+// j in order, in the blocks and in the designs left over alike.
 void Frame::to_box_units(std::span<const double> u, std::span<double> z) const {
   constexpr std::size_t kRows = 8, kOutputs = 8;
   const std::size_t n = dimension, rows = u.size() / n;
