@@ -102,10 +102,18 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
       if (it == row.targets.end()) {
         csv += ",,";
       } else {
-        csv += "," + csv_number(it->success_rate) + "," + (it->ert ? csv_number(*it->ert) : "");
+        csv += ',';
+        csv += csv_number(it->success_rate);
+        csv += ',';
+        if (it->ert) csv += csv_number(*it->ert);
       }
     }
-    csv += "," + csv_number(row.wall_seconds_median) + "," + csv_number(row.objective_share) + "\n";
+    // Appended piece by piece: "," + a temporary string draws a false -Wrestrict from GCC 12.
+    csv += ',';
+    csv += csv_number(row.wall_seconds_median);
+    csv += ',';
+    csv += csv_number(row.objective_share);
+    csv += '\n';
   }
   return csv;
 }

@@ -69,7 +69,10 @@ MeasureComparison measure(std::string name, MeasureKind kind, std::vector<double
 
 std::string options_text(const std::string& id, const ParameterMap& options) {
   std::string text = id;
-  if (!options.empty()) text += " " + format_parameter_list(options);
+  if (!options.empty()) {
+    text += ' ';  // not " " + ..., which draws a false -Wrestrict from GCC 12
+    text += format_parameter_list(options);
+  }
   return text;
 }
 
@@ -302,8 +305,9 @@ std::string format_text(const Comparison& c) {
   if (regressions.empty()) {
     out += "\nno regression\n";
   } else {
-    out += "\n" + std::to_string(regressions.size()) + " regression" +
-           (regressions.size() == 1 ? "" : "s") + ":\n";
+    out += '\n';
+    out += std::to_string(regressions.size());
+    out += regressions.size() == 1 ? " regression:\n" : " regressions:\n";
     for (const auto& line : regressions)
       out += "  " + line + "\n";
   }
