@@ -88,7 +88,9 @@
 //   ackley-10 1.2e-7 against 8.2e-3.
 //
 // The solver never stops by itself: the evaluator's budget, target or time limit ends the run.
-// No allocation happens in the generation loop; all randomness comes from one gfo::Rng.
+// The generation loop allocates only when it fits a frame (its vectors and the eigensolver) and
+// when a restart changes the number of bits of a variable; all randomness comes from one
+// gfo::Rng.
 #pragma once
 
 #include <cstdint>
