@@ -40,32 +40,29 @@ namespace {
                               format_real(problem.upper[i]) + "] of problem '" + problem.id + "'");
 }
 
+// Whether lower[i] <= x[i] <= upper[i] for every i < count, without a branch per value.
+bool all_inside(const double* x, const double* lower, const double* upper, std::size_t count) {
+  int inside = 1;
+#pragma omp simd reduction(& : inside)
+  for (std::size_t i = 0; i < count; ++i)
+    inside &= static_cast<int>(x[i] >= lower[i]) & static_cast<int>(x[i] <= upper[i]);
+  return inside != 0;
+}
+
 }  // namespace
 
 void check_point(const Problem& problem, std::span<const double> x) {
-  if (x.size() != problem.dimension()) refuse_point(problem, x);
-  // Every coordinate is compared, without a branch per coordinate.
-  const double* lower = problem.lower.data();
-  const double* upper = problem.upper.data();
-  int inside = 1;
-#pragma omp simd reduction(& : inside)
-  for (std::size_t i = 0; i < x.size(); ++i)
-    inside &= static_cast<int>(x[i] >= lower[i]) & static_cast<int>(x[i] <= upper[i]);
-  if (inside == 0) refuse_point(problem, x);
+  if (x.size() != problem.dimension() ||
+      !all_inside(x.data(), problem.lower.data(), problem.upper.data(), x.size()))
+    refuse_point(problem, x);
 }
 
 void Evaluator::check_points(std::span<const double> xs, std::size_t count) const {
   const std::size_t n = dimension(), tile = kTiledPoints * n;
   std::size_t i = 0;
-  for (; i + kTiledPoints <= count; i += kTiledPoints) {
-    const double* x = xs.data() + i * n;
-    int inside = 1;
-#pragma omp simd reduction(& : inside)
-    for (std::size_t k = 0; k < tile; ++k)
-      inside &=
-          static_cast<int>(x[k] >= tiled_lower_[k]) & static_cast<int>(x[k] <= tiled_upper_[k]);
-    if (inside == 0) break;  // the points one by one find the culprit
-  }
+  for (; i + kTiledPoints <= count; i += kTiledPoints)
+    if (!all_inside(xs.data() + i * n, tiled_lower_.data(), tiled_upper_.data(), tile))
+      break;  // the points one by one find the culprit
   for (; i < count; ++i)
     check_point(problem_, xs.subspan(i * n, n));
 }

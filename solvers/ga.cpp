@@ -56,24 +56,32 @@ std::uint64_t encode(const Coding& coding, double x) {
   return coding.gray ? to_gray(code) : code;
 }
 
+namespace {
+
+// The grid point of grid index `index` on [lower, upper], `last` being the last index: exactly
+// upper there, whatever the rounding of step. The index is a double (exact, since kMaxBits <=
+// 52): the vectoriser handles this selection where it does not handle an integer comparison.
+double grid_point(double lower, double upper, double step, double last, double index) {
+  const double x = std::min(lower + index * step, upper);
+  return index == last ? upper : x;
+}
+
+}  // namespace
+
 double decode(const Coding& coding, std::uint64_t code) {
   if (coding.gray) code = from_gray(code);
-  const double x = std::min(coding.lower + static_cast<double>(code) * coding.step, coding.upper);
-  return code == coding.max_code() ? coding.upper : x;  // exact, whatever the rounding of step
+  return grid_point(coding.lower, coding.upper, coding.step, static_cast<double>(coding.max_code()),
+                    static_cast<double>(code));
 }
 
 void decode_column(const Coding& coding, const std::uint64_t* codes, std::size_t stride,
                    std::size_t count, double* x) {
-  // decode() for each code, written so that the loop vectorises: the coding's fields are
-  // hoisted, and the grid index is compared with the last one as a double (exact, since
-  // kMaxBits <= 52), a selection the vectoriser handles where it does not handle the integer
-  // comparison.
+  // decode() for each code, with the coding's fields hoisted out of the loop so that it
+  // vectorises (the stores into x could otherwise alias them).
   const double lower = coding.lower, upper = coding.upper, step = coding.step;
   const auto last = static_cast<double>(coding.max_code());
   const auto at = [lower, upper, step, last](std::uint64_t code) {
-    const auto index = static_cast<double>(code);
-    const double x = std::min(lower + index * step, upper);
-    return index == last ? upper : x;
+    return grid_point(lower, upper, step, last, static_cast<double>(code));
   };
   if (coding.gray) {
 #pragma omp simd
@@ -290,11 +298,7 @@ class Run {
     const auto best = std::clamp<std::size_t>(
         static_cast<std::size_t>(std::llround(options_.frame_share * static_cast<double>(size_))),
         1, size_);
-    // The best `best` designs first, in order; the order of the rest does not matter.
-    for (std::size_t i = 0; i < size_; ++i)
-      order_[i] = i;
-    std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(best),
-                      order_.end(), [this](std::size_t a, std::size_t b) { return better(a, b); });
+    rank_first(best);
     for (std::size_t r = 0; r < size_; ++r) {
       const double* xr = x(current_, order_[r]);
       for (std::size_t k = 0; k < n_; ++k)
@@ -431,20 +435,23 @@ class Run {
     return winner;
   }
 
-  void sort_order() {
+  // Fills order_ with the rows of the current population, the first `count` of them ranked
+  // best first (all, for count = size_); the order of the rest does not matter.
+  void rank_first(std::size_t count) {
     for (std::size_t i = 0; i < size_; ++i)
       order_[i] = i;
     const auto better = [this](std::size_t a, std::size_t b) { return this->better(a, b); };
-    if (roulette_) {
+    if (count >= size_) {
       std::sort(order_.begin(), order_.end(), better);
     } else {
-      // At least the best design comes first: the archive reads it even without elites.
-      std::partial_sort(
-          order_.begin(),
-          order_.begin() + static_cast<std::ptrdiff_t>(std::max<std::size_t>(elites_, 1)),
-          order_.end(), better);
+      std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(count),
+                        order_.end(), better);
     }
   }
+
+  // Roulette reads every rank; otherwise at least the best design comes first: the archive
+  // reads it even without elites.
+  void sort_order() { rank_first(roulette_ ? size_ : std::max<std::size_t>(elites_, 1)); }
 
   // Offers the current population's elites (at least its best design) to the archive.
   // Offering only these, once per generation, rather than every child keeps the archive's cost
