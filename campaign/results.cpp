@@ -1,6 +1,9 @@
 #include <gfo/campaign/results.hpp>
 
+#include <cmath>
+#include <map>
 #include <stdexcept>
+#include <tuple>
 
 #include <gfo/common/files.hpp>
 #include <gfo/solvers/result_json.hpp>
@@ -17,6 +20,91 @@ std::string describe_json_error(const std::exception& error) {
     if (space != std::string::npos) text = text.substr(space + 2);
   }
   return text;
+}
+
+std::string number_text(double value) {
+  return nlohmann::json(value).dump();  // shortest round-trip form; inf and NaN as null
+}
+
+std::string describe_number(double value) {
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return value > 0 ? "+infinity" : "-infinity";
+  return number_text(value);
+}
+
+// Which trial: its index and key, for messages.
+std::string trial_name(std::size_t index, const Trial& trial) {
+  return "trial " + std::to_string(index) + " (problem " + trial.problem() + ", solver " +
+         trial.label + ", seed " + std::to_string(trial.run.seed) + ", repetition " +
+         std::to_string(trial.repetition) + ")";
+}
+
+void check_campaign(const CampaignSpec& campaign) {
+  if (campaign.name.empty())
+    throw std::invalid_argument("campaign: field 'name' is empty; expected the campaign's name");
+  for (const auto& [problem, targets] : campaign.targets) {
+    if (problem.empty())
+      throw std::invalid_argument(
+          "campaign: 'targets' has an empty problem id; expected problem ids as keys");
+    for (double target : targets)
+      if (!std::isfinite(target))
+        throw std::invalid_argument("campaign: a target of " + problem + " is " +
+                                    describe_number(target) + "; expected finite numbers");
+  }
+}
+
+// The consistency of one trial with itself and its campaign (see load_results's contract).
+void check_trial(const Trial& trial, const CampaignSpec& campaign) {
+  const RunResult& run = trial.run;
+  if (run.evaluations > run.budget)
+    throw std::invalid_argument("evaluations is " + std::to_string(run.evaluations) +
+                                ", above the trial's budget " + std::to_string(run.budget) +
+                                "; expected evaluations <= budget");
+  if (run.budget > campaign.budget)
+    throw std::invalid_argument("budget is " + std::to_string(run.budget) +
+                                ", above the campaign's budget " + std::to_string(campaign.budget) +
+                                "; expected a trial budget <= the campaign's");
+  const std::pair<const char*, double> times[] = {{"wall_seconds", run.wall_seconds},
+                                                  {"cpu_seconds", run.cpu_seconds},
+                                                  {"objective_seconds", run.objective_seconds}};
+  for (const auto& [name, seconds] : times)
+    if (!std::isfinite(seconds) || seconds < 0.0)
+      throw std::invalid_argument(std::string(name) + " is " + describe_number(seconds) +
+                                  "; expected a finite time >= 0");
+  if (std::isnan(run.best_f))
+    throw std::invalid_argument("best_f is NaN; expected a number, or null for no feasible point");
+  for (std::size_t i = 0; i < run.trace.size(); ++i) {
+    const TracePoint& point = run.trace[i];
+    const std::string where = "trace point " + std::to_string(i) + " ([" +
+                              std::to_string(point.evaluation) + ", " +
+                              describe_number(point.best_f) + "])";
+    if (point.evaluation == 0 || point.evaluation > run.evaluations)
+      throw std::invalid_argument(where + ": evaluation " + std::to_string(point.evaluation) +
+                                  " is outside 1.." + std::to_string(run.evaluations) +
+                                  "; expected an evaluation of the trial");
+    if (std::isnan(point.best_f))
+      throw std::invalid_argument(where + ": best_f is NaN; expected a number");
+    if (i == 0) continue;
+    const TracePoint& before = run.trace[i - 1];
+    if (point.evaluation <= before.evaluation)
+      throw std::invalid_argument(where + ": evaluation " + std::to_string(point.evaluation) +
+                                  " does not follow " + std::to_string(before.evaluation) +
+                                  "; expected evaluations increasing");
+    if (point.best_f > before.best_f)
+      throw std::invalid_argument(where + ": best_f " + describe_number(point.best_f) +
+                                  " is above the previous " + describe_number(before.best_f) +
+                                  "; expected best-so-far values non-increasing");
+  }
+  for (const auto& hit : trial.evaluations_to_target) {
+    if (!std::isfinite(hit.target))
+      throw std::invalid_argument("evaluations_to_target: a target is " +
+                                  describe_number(hit.target) + "; expected finite targets");
+    if (hit.evaluations && (*hit.evaluations == 0 || *hit.evaluations > run.evaluations))
+      throw std::invalid_argument("evaluations_to_target: target " + number_text(hit.target) +
+                                  " reached at evaluation " + std::to_string(*hit.evaluations) +
+                                  ", outside 1.." + std::to_string(run.evaluations) +
+                                  "; expected an evaluation of the trial or null");
+  }
 }
 
 }  // namespace
@@ -84,17 +172,31 @@ ResultSet result_set_from_json(const nlohmann::json& json, const std::string& so
   if (!json.contains("campaign")) throw fail("no \"campaign\" object");
   try {
     results.campaign = campaign_from_json(json.at("campaign"));
+    check_campaign(results.campaign);
   } catch (const std::exception& error) {
     throw fail(describe_json_error(error));
   }
   if (!json.contains("trials") || !json.at("trials").is_array()) throw fail("no \"trials\" list");
   const auto& trials = json.at("trials");
+  using Key = std::tuple<std::string, std::string, std::uint64_t, std::uint64_t>;
+  std::map<Key, std::size_t> seen;  // trial key -> index of its first trial
   for (std::size_t i = 0; i < trials.size(); ++i) {
     try {
       results.trials.push_back(trial_from_json(trials[i]));
     } catch (const std::exception& error) {
       throw fail("trial " + std::to_string(i) + ": " + describe_json_error(error));
     }
+    const Trial& trial = results.trials.back();
+    try {
+      check_trial(trial, results.campaign);
+    } catch (const std::exception& error) {
+      throw fail(trial_name(i, trial) + ": " + error.what());
+    }
+    const auto [first, added] =
+        seen.emplace(Key{trial.problem(), trial.label, trial.run.seed, trial.repetition}, i);
+    if (!added)
+      throw fail(trial_name(i, trial) + ": a duplicate of trial " + std::to_string(first->second) +
+                 "; expected one trial per (problem, solver, seed, repetition)");
   }
   return results;
 }
@@ -112,7 +214,8 @@ ResultSet load_results(const std::filesystem::path& file_or_dir) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {
+    // parse_error, and out_of_range for a number beyond a double such as 1e999.
     throw std::runtime_error(file.string() + ": not valid JSON: " + describe_json_error(error));
   }
   return result_set_from_json(json, file.string());

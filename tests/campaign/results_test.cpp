@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <limits>
 
 namespace gfo::campaign {
 namespace {
@@ -46,6 +47,8 @@ ResultSet example() {
   trial.evaluations_to_target = {{10.0, 40}, {3.15, std::nullopt}};
   results.trials.push_back(trial);
   Trial failed = trial;
+  failed.run.seed = 98765;
+  failed.repetition = 2;
   failed.run.termination = Termination::failed;
   failed.run.message = "objective threw";
   failed.run.best_f = std::numeric_limits<double>::infinity();
@@ -116,6 +119,154 @@ TEST(Results, BadFilesAreNamedWithTheFault) {
   std::ofstream(file) << json.dump();
   EXPECT_NE(load_error(file).find("'budget'"), std::string::npos) << load_error(file);
 }
+
+// The consistency checks of the reader, each on the valid example with one field mutated; the
+// message must name the file, the trial and what was expected.
+class ResultsChecks : public ::testing::Test {
+ protected:
+  nlohmann::json valid = to_json(example());
+  TempDir dir;
+  std::filesystem::path file = dir.path / "results.json";
+
+  // The load error of `json` written as text, with `replace` (from, to) applied to the text.
+  std::string error_of(const nlohmann::json& json, const std::string& from = "",
+                       const std::string& to = "") {
+    std::string text = json.dump();
+    if (!from.empty()) {
+      const auto at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) text.replace(at, from.size(), to);
+    }
+    std::ofstream(file) << text;
+    return load_error(file);
+  }
+};
+
+const std::string kTrial0 =
+    "trial 0 (problem robot-apr20-case1, solver mc-b8, seed 12345678901234, repetition 1): ";
+const std::string kTrial1 =
+    "trial 1 (problem robot-apr20-case1, solver mc-b8, seed 98765, repetition 2): ";
+
+::testing::AssertionResult Holds(const std::string& message, const std::string& part,
+                                 const std::string& other_part = "") {
+  if (message.find(part) != std::string::npos && message.find(other_part) != std::string::npos)
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "'" << message << "' lacks '" << part << "' or '" << other_part << "'";
+}
+
+TEST_F(ResultsChecks, TheValidExampleLoads) {
+  EXPECT_EQ(error_of(valid), "");
+}
+
+TEST_F(ResultsChecks, EvaluationsAboveTheBudget) {
+  nlohmann::json json = valid;
+  json["trials"][1]["evaluations"] = 101;  // budget 100
+  const std::string message = error_of(json);
+  EXPECT_NE(message.find(file.string() + ": " + kTrial1), std::string::npos) << message;
+  EXPECT_NE(message.find("evaluations is 101, above the trial's budget 100; expected evaluations "
+                         "<= budget"),
+            std::string::npos)
+      << message;
+  json = valid;
+  json["trials"][0]["budget"] = 200;  // the campaign's is 100
+  EXPECT_TRUE(Holds(error_of(json), kTrial0, "above the campaign's budget 100"));
+}
+
+TEST_F(ResultsChecks, NegativeOrInfiniteTimes) {
+  for (const char* name : {"wall_seconds", "cpu_seconds", "objective_seconds"}) {
+    nlohmann::json json = valid;
+    json["trials"][0][name] = -0.5;
+    EXPECT_TRUE(Holds(error_of(json), kTrial0,
+                      std::string(name) + " is -0.5; expected a "
+                                          "finite time >= 0"));
+    // In memory (a set built by a program, not read from text) a time can be infinite.
+    json["trials"][0][name] = std::numeric_limits<double>::infinity();
+    try {
+      result_set_from_json(json, "in memory");
+      ADD_FAILURE() << name << " = +infinity accepted";
+    } catch (const std::runtime_error& error) {
+      EXPECT_TRUE(Holds(error.what(), "in memory: " + kTrial0,
+                        std::string(name) + " is +infinity; expected a finite time >= 0"));
+    }
+  }
+  // In a file, 1e999 is beyond any double: refused as a number, naming the file.
+  nlohmann::json json = valid;
+  json["trials"][0]["wall_seconds"] = 123.25;
+  EXPECT_TRUE(Holds(error_of(json, "123.25", "1e999"),
+                    file.string() + ": not valid JSON: ", "number overflow parsing '1e999'"));
+}
+
+TEST_F(ResultsChecks, DuplicateTrials) {
+  nlohmann::json json = valid;
+  json["trials"].push_back(json["trials"][0]);
+  const std::string message = error_of(json);
+  EXPECT_NE(message.find("trial 2 (problem robot-apr20-case1, solver mc-b8, seed 12345678901234, "
+                         "repetition 1): a duplicate of trial 0"),
+            std::string::npos)
+      << message;
+  // Another repetition with the same seed is another trial.
+  json["trials"][2]["repetition"] = 3;
+  EXPECT_EQ(error_of(json), "");
+}
+
+TEST_F(ResultsChecks, TracesOutOfOrder) {
+  nlohmann::json json = valid;
+  json["trials"][0]["trace"] = {{40, 50.0}, {1, 5.5}};
+  EXPECT_TRUE(Holds(error_of(json), kTrial0,
+                    "trace point 1 ([1, 5.5]): evaluation 1 does not "
+                    "follow 40; expected evaluations increasing"));
+  json["trials"][0]["trace"] = {{1, 50.0}, {1, 40.0}};  // the same evaluation twice
+  EXPECT_TRUE(Holds(error_of(json), kTrial0, "expected evaluations increasing"));
+  json["trials"][0]["trace"] = {{1, 5.5}, {40, 50.0}};  // best so far went up
+  EXPECT_TRUE(Holds(error_of(json), kTrial0,
+                    "best_f 50.0 is above the previous 5.5; expected "
+                    "best-so-far values non-increasing"));
+  json["trials"][0]["trace"] = {{1, 50.0}, {140, 5.5}};  // after the trial's 100 evaluations
+  EXPECT_TRUE(Holds(error_of(json), kTrial0, "outside 1..100"));
+  json["trials"][0]["trace"] = {{1, 50.0}, {40, 50.0}};  // equal best so far is fine
+  EXPECT_EQ(error_of(json), "");
+}
+
+TEST_F(ResultsChecks, TargetHitsWithinTheTrial) {
+  nlohmann::json json = valid;
+  json["trials"][0]["evaluations_to_target"][0]["evaluations"] = 500;
+  EXPECT_TRUE(Holds(error_of(json), kTrial0, "reached at evaluation 500"));
+}
+
+TEST_F(ResultsChecks, TheCampaignsNameAndTargets) {
+  nlohmann::json json = valid;
+  json["campaign"].erase("name");
+  EXPECT_TRUE(Holds(error_of(json), "'name'"));
+  json["campaign"]["name"] = "";
+  EXPECT_TRUE(Holds(error_of(json), "field 'name' is empty"));
+  json["campaign"]["name"] = 7;
+  EXPECT_TRUE(Holds(error_of(json), "'name'"));
+  json = valid;
+  json["campaign"].erase("targets");
+  EXPECT_TRUE(Holds(error_of(json), "'targets'"));
+  json["campaign"]["targets"] = {{"robot-apr20-case1", {10.0, "low"}}};
+  EXPECT_TRUE(Holds(error_of(json), "'targets'"));
+  json["campaign"]["targets"] = {
+      {"robot-apr20-case1", {10.0, -std::numeric_limits<double>::infinity()}}};
+  try {
+    result_set_from_json(json, "in memory");
+    ADD_FAILURE() << "a target of -infinity accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_TRUE(Holds(error.what(),
+                      "in memory: campaign: a target of robot-apr20-case1 is -infinity; "
+                      "expected finite numbers"));
+  }
+}
+
+#ifdef GFO_BASELINE_RESULTS
+// The committed baseline passes every check.
+TEST(Results, TheCommittedBaselineLoads) {
+  const ResultSet baseline = load_results(GFO_BASELINE_RESULTS);
+  EXPECT_EQ(baseline.campaign.name, "default");
+  EXPECT_GT(baseline.trials.size(), 0u);
+}
+#endif
 
 }  // namespace
 }  // namespace gfo::campaign

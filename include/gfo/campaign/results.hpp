@@ -61,6 +61,15 @@ ResultSet result_set_from_json(const nlohmann::json& json, const std::string& so
 // Reads a result set: a file, or a folder meaning FOLDER/results.json. Throws
 // std::runtime_error naming the file and what is wrong with it (missing, not JSON, wrong
 // format tag, a malformed field with the trial's index).
+//
+// result_set_from_json (and so load_results) also checks that the set is consistent, and
+// names the trial (index, problem, solver, seed, repetition) and what was expected otherwise:
+// - the campaign's name is not empty; its targets are finite, under non-empty problem ids;
+// - per trial: evaluations <= budget <= the campaign's budget; wall_seconds, cpu_seconds and
+//   objective_seconds finite and >= 0; best_f not NaN; trace evaluations increasing within
+//   1..evaluations and its best_f non-increasing (best so far); evaluations_to_target finite
+//   targets, each hit within 1..evaluations or null;
+// - no two trials with the same (problem, solver label, seed, repetition).
 ResultSet load_results(const std::filesystem::path& file_or_dir);
 
 // Writes `results` as JSON to `file` atomically (see the contract). Throws std::runtime_error
