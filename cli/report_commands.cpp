@@ -52,13 +52,18 @@ void run_compare(const CompareArguments& arguments) {
     std::cout << text;
   } else {
     write_file_atomically(arguments.out, text);
-    std::cout << (comparison.regressions() ? std::to_string(comparison.regressions()) +
-                                                 " regression(s); see " + arguments.out
-                                           : "no regression")
-              << '\n';
+    const int status = report::exit_status(comparison);
+    std::cout << (status == report::kCompareRegression
+                      ? std::to_string(comparison.regressions()) + " regression(s)"
+                  : status == report::kCompareInconclusive
+                      ? std::string("inconclusive: too few trials to tell")
+                      : std::string("no regression"))
+              << "; see " << arguments.out << '\n';
   }
-  // Exit status 1 says "regressed" to scripts and CI; RuntimeError exits quietly with it.
-  if (comparison.regressions() > 0) throw CLI::RuntimeError(1);
+  // The exit status tells scripts and CI the verdict (1 regressed, 3 inconclusive);
+  // RuntimeError exits quietly with it.
+  if (const int status = report::exit_status(comparison); status != 0)
+    throw CLI::RuntimeError(status);
 }
 
 struct ReportArguments {
@@ -124,8 +129,13 @@ void add_report_commands(CLI::App& app) {
   auto* command = app.add_subcommand(
       "compare",
       "compare two result sets of one campaign: per problem and solver, the change in quality "
-      "and time, Mann-Whitney U tests with Holm's correction; exit status 0 when nothing "
-      "regressed, 1 when something did, 2 on bad input");
+      "and time, Mann-Whitney U tests with Holm's correction. Exit status: 0 no regression; "
+      "1 regression (a significant worsening, or trials that succeeded in BASE failing or "
+      "finding no feasible point in NEW); 2 bad input (usage, unreadable or inconsistent "
+      "results, different budgets); 3 inconclusive (no regression found, but at these "
+      "repetition counts some test cannot reach significance after Holm's correction). Times "
+      "measured on different machines (CPU, cores, OS, compiler, flags, libraries) are shown "
+      "but never a regression unless --compare-times-across-machines");
   command->add_option("BASE", compare->base, "result file or folder of the reference run")
       ->required();
   command->add_option("NEW", compare->next, "result file or folder of the run to check")
@@ -141,6 +151,14 @@ void add_report_commands(CLI::App& app) {
       ->add_option("--time-ratio", compare->options.time_ratio,
                    "median(NEW) / median(BASE) of a time above which it regresses")
       ->capture_default_str();
+  command
+      ->add_option("--tie-tolerance", compare->options.tie_tolerance,
+                   "relative tolerance within which two values tie in the rank tests; a "
+                   "measure whose values all tie is identical")
+      ->capture_default_str();
+  command->add_flag("--compare-times-across-machines",
+                    compare->options.compare_times_across_machines,
+                    "test times even when BASE and NEW ran on different machines");
   command->add_option("--out", compare->out, "write the output to this file instead");
   command->callback([compare] { run_compare(*compare); });
 

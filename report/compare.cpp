@@ -2,6 +2,7 @@
 #include <gfo/report/compare.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -52,8 +53,28 @@ double ratio_of(double numerator, double denominator) {
   return numerator / denominator;
 }
 
+// The two samples show no difference at all (see the contract): equal as sorted lists up to
+// ties, or every value of both in one tie group (each ties with the smallest, as the rank test
+// cuts its groups, mann_whitney.hpp).
+bool no_difference(std::vector<double> a, std::vector<double> b, double tolerance) {
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  if (a.size() == b.size()) {
+    bool equal = true;
+    for (std::size_t i = 0; equal && i < a.size(); ++i)
+      equal = tied(a[i], b[i], tolerance);
+    if (equal) return true;
+  }
+  if (a.empty() || b.empty()) return a.empty() && b.empty();
+  const double smallest = std::min(a.front(), b.front());
+  return tied(a.back(), smallest, tolerance) && tied(b.back(), smallest, tolerance) &&
+         std::all_of(a.begin(), a.end(), [&](double v) { return tied(v, smallest, tolerance); }) &&
+         std::all_of(b.begin(), b.end(), [&](double v) { return tied(v, smallest, tolerance); });
+}
+
 MeasureComparison measure(std::string name, MeasureKind kind, const campaign::Sample& base_sample,
-                          const campaign::Sample& new_sample) {
+                          const campaign::Sample& new_sample, const CompareOptions& options,
+                          bool times_compared) {
   MeasureComparison m;
   m.measure = std::move(name);
   m.kind = kind;
@@ -62,10 +83,58 @@ MeasureComparison measure(std::string name, MeasureKind kind, const campaign::Sa
   m.base_median = base_sample.quartiles.median;
   m.new_median = new_sample.quartiles.median;
   m.ratio = ratio_of(m.new_median, m.base_median);
-  m.test = mann_whitney_u(m.new_values, m.base_values);
+  m.comparable = kind == MeasureKind::quality || times_compared;
+  m.identical = no_difference(m.base_values, m.new_values, options.tie_tolerance);
+  m.tested = m.comparable;
+  m.minimum_p = minimum_p_value(m.new_values.size(), m.base_values.size());
+  m.test = mann_whitney_u(m.new_values, m.base_values, MannWhitneyMethod::auto_select,
+                          options.tie_tolerance);
+  if (m.identical) {
+    m.test.p_value = 1.0;
+    m.test.probability_first_larger = 0.5;
+  }
   if (m.test.probability_first_larger > 0.5) m.change = Change::worse;
   if (m.test.probability_first_larger < 0.5) m.change = Change::better;
   return m;
+}
+
+// A trial that failed or found no feasible point.
+bool failed(const RunResult& run) {
+  return run.termination == Termination::failed || !std::isfinite(run.best_f);
+}
+
+std::string json_text(const nlohmann::json* value) {
+  if (value == nullptr) return "(missing)";
+  return value->is_string() ? value->get<std::string>() : value->dump();
+}
+
+// The machine fields that make times comparable, by the contract; libraries one by one.
+std::vector<std::string> machine_differences(const nlohmann::json& base,
+                                             const nlohmann::json& next) {
+  const auto get = [](const nlohmann::json& machine,
+                      const nlohmann::json::json_pointer& where) -> const nlohmann::json* {
+    return machine.is_object() && machine.contains(where) ? &machine.at(where) : nullptr;
+  };
+  std::vector<std::string> fields = {"cpu_model", "cores",          "os",
+                                     "compiler",  "compiler_flags", "build_type"};
+  std::set<std::string> libraries;
+  for (const auto* machine : {&base, &next})
+    if (machine->is_object() && machine->contains("libraries") &&
+        machine->at("libraries").is_object())
+      for (const auto& [name, version] : machine->at("libraries").items())
+        libraries.insert(name);
+  if (libraries.empty()) fields.push_back("libraries");
+  for (const auto& name : libraries)
+    fields.push_back("libraries/" + name);
+  std::vector<std::string> differences;
+  for (const auto& field : fields) {
+    const nlohmann::json::json_pointer where("/" + field);
+    const nlohmann::json* a = get(base, where);
+    const nlohmann::json* b = get(next, where);
+    if ((a == nullptr && b == nullptr) || (a != nullptr && b != nullptr && *a == *b)) continue;
+    differences.push_back(field + ": BASE " + json_text(a) + ", NEW " + json_text(b));
+  }
+  return differences;
 }
 
 std::string options_text(const std::string& id, const ParameterMap& options) {
@@ -78,9 +147,12 @@ std::string options_text(const std::string& id, const ParameterMap& options) {
 }
 
 std::string verdict(const MeasureComparison& m) {
+  if (m.identical) return "identical";
+  if (!m.comparable) return "not comparable (other machine)";
   if (m.regression) return "REGRESSION";
   if (m.significant && m.change == Change::better) return "better";
   if (m.significant && m.change == Change::worse) return "worse, within ratio";
+  if (m.underpowered) return "no significant change (cannot reach significance)";
   return "no significant change";
 }
 
@@ -116,16 +188,77 @@ std::vector<std::vector<std::string>> measure_rows(const Comparison& c) {
            verdict(m)});
       first = false;
     }
+    if (pair.base_failures > 0 || pair.new_failures > 0)
+      rows.push_back({"", "", "", "failed or infeasible trials", std::to_string(pair.base_failures),
+                      std::to_string(pair.new_failures), "", "", "",
+                      pair.failure_regression ? "REGRESSION" : "no more than in BASE"});
   }
   return rows;
+}
+
+// What must be read first: the machines differ.
+std::vector<std::string> machine_lines(const Comparison& c) {
+  if (c.machine_differences.empty()) return {};
+  std::vector<std::string> lines = {
+      std::string("DIFFERENT MACHINES: BASE and NEW were not run on the same machine and build; ") +
+      (c.times_compared ? "times are compared all the same (--compare-times-across-machines)"
+                        : "times are shown but not comparable, and never a regression "
+                          "(--compare-times-across-machines to test them)")};
+  for (const auto& difference : c.machine_differences)
+    lines.push_back("  " + difference);
+  return lines;
 }
 
 std::string header_line(const Comparison& c) {
   std::ostringstream out;
   out << "BASE " << c.base_source << "\nNEW  " << c.new_source << "\nbudget " << c.budget
       << " evaluations; " << c.tests << " tests, Holm-corrected at alpha " << c.options.alpha
+      << "; ties within a relative " << c.options.tie_tolerance
       << "; time regresses above a median ratio of " << c.options.time_ratio << "\n";
   return out.str();
+}
+
+// The smallest equal number of trials per set at which a test of a family of `tests` can be
+// significant at `alpha`: min n with tests * 2 / C(2n, n) <= alpha.
+std::size_t trials_needed(std::size_t tests, double alpha) {
+  for (std::size_t n = 1; n < 1000; ++n)
+    if (static_cast<double>(tests) * minimum_p_value(n, n) <= alpha) return n;
+  return 1000;
+}
+
+std::vector<std::string> power_lines(const Comparison& c) {
+  if (c.underpowered() == 0) return {};
+  // The sample sizes of the underpowered measures, each once.
+  std::set<std::pair<std::size_t, std::size_t>> sizes;
+  for (const auto& pair : c.pairs)
+    for (const auto& m : pair.measures)
+      if (m.underpowered) sizes.insert({m.base_values.size(), m.new_values.size()});
+  std::vector<std::string> lines;
+  std::string text = std::to_string(c.underpowered()) + " of " + std::to_string(c.tests) +
+                     " tests cannot reach significance at these repetition counts: ";
+  bool first = true;
+  for (const auto& [n, m] : sizes) {
+    const double p_min = minimum_p_value(m, n);
+    text += std::string(first ? "" : "; ") + std::to_string(n) + " BASE against " +
+            std::to_string(m) + " NEW trials give p >= 2 / C(" + std::to_string(n + m) + ", " +
+            std::to_string(std::min(n, m)) + ") = " + format_value(p_min, 3) + ", times " +
+            std::to_string(c.tests) + " tests (Holm) " +
+            format_value(p_min * static_cast<double>(c.tests), 3) + " > alpha " +
+            format_value(c.options.alpha, 3);
+    first = false;
+  }
+  lines.push_back(text);
+  lines.push_back("at least " + std::to_string(trials_needed(c.tests, c.options.alpha)) +
+                  " trials per set are needed for " + std::to_string(c.tests) + " tests at alpha " +
+                  format_value(c.options.alpha, 3));
+  return lines;
+}
+
+std::string verdict_line(const Comparison& c) {
+  const std::size_t count = c.regressions();
+  if (count > 0) return std::to_string(count) + (count == 1 ? " regression" : " regressions");
+  if (c.inconclusive()) return "inconclusive: no regression found, but too few trials to tell";
+  return "no regression";
 }
 
 std::vector<std::string> option_notes(const Comparison& c) {
@@ -139,8 +272,27 @@ std::vector<std::string> option_notes(const Comparison& c) {
   return notes;
 }
 
+std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
+  std::string text;
+  for (std::size_t i = 0; i < seeds.size() && i < 5; ++i)
+    text += (i == 0 ? "" : ", ") + std::to_string(seeds[i]);
+  if (seeds.size() > 5) text += ", ...";
+  return text;
+}
+
 std::vector<std::string> regression_list(const Comparison& c) {
   std::vector<std::string> list;
+  for (const auto& pair : c.pairs) {
+    if (pair.failure_regression)
+      list.push_back(pair.problem + " / " + pair.solver + ": failed or infeasible trials " +
+                     std::to_string(pair.base_failures) + " -> " +
+                     std::to_string(pair.new_failures) +
+                     (pair.newly_failed_seeds.empty()
+                          ? std::string()
+                          : "; succeeded in BASE, failed in NEW: " +
+                                std::to_string(pair.newly_failed_seeds.size()) + " (seeds " +
+                                seeds_text(pair.newly_failed_seeds) + ")"));
+  }
   for (const auto& pair : c.pairs)
     for (const auto& m : pair.measures)
       if (m.regression)
@@ -153,6 +305,9 @@ std::vector<std::string> regression_list(const Comparison& c) {
 }  // namespace
 
 void CompareOptions::validate() const {
+  if (!(tie_tolerance >= 0.0 && tie_tolerance < 1.0))
+    throw std::invalid_argument("compare: tie_tolerance is " + format_value(tie_tolerance, 6) +
+                                "; expected a relative tolerance in [0, 1), such as 1e-12");
   if (!(alpha > 0.0 && alpha < 1.0))
     throw std::invalid_argument("compare: alpha is " + format_value(alpha, 6) +
                                 "; expected a level in (0, 1), such as 0.05");
@@ -162,16 +317,42 @@ void CompareOptions::validate() const {
 }
 
 bool PairComparison::regression() const {
-  return std::any_of(measures.begin(), measures.end(),
-                     [](const MeasureComparison& m) { return m.regression; });
+  return failure_regression || std::any_of(measures.begin(), measures.end(),
+                                           [](const MeasureComparison& m) { return m.regression; });
+}
+
+bool PairComparison::identical() const {
+  return std::all_of(measures.begin(), measures.end(), [](const MeasureComparison& m) {
+    return m.kind != MeasureKind::quality || m.identical;
+  });
 }
 
 std::size_t Comparison::regressions() const {
   std::size_t count = 0;
-  for (const auto& pair : pairs)
+  for (const auto& pair : pairs) {
+    count += pair.failure_regression ? 1 : 0;
     for (const auto& m : pair.measures)
       count += m.regression ? 1 : 0;
+  }
   return count;
+}
+
+std::size_t Comparison::underpowered() const {
+  std::size_t count = 0;
+  for (const auto& pair : pairs)
+    for (const auto& m : pair.measures)
+      count += m.underpowered ? 1 : 0;
+  return count;
+}
+
+bool Comparison::inconclusive() const {
+  return regressions() == 0 && underpowered() > 0;
+}
+
+int exit_status(const Comparison& comparison) {
+  if (comparison.regressions() > 0) return kCompareRegression;
+  if (comparison.inconclusive()) return kCompareInconclusive;
+  return kCompareNoRegression;
 }
 
 Comparison compare_results(const campaign::ResultSet& base, const campaign::ResultSet& next,
@@ -188,6 +369,8 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
                             c.new_source + " " + std::to_string(next.campaign.budget) +
                             "; evaluations and best values are only comparable at one budget");
   c.budget = base.campaign.budget;
+  c.machine_differences = machine_differences(base.machine, next.machine);
+  c.times_compared = c.machine_differences.empty() || options.compare_times_across_machines;
 
   const campaign::Analysis base_analysis = campaign::analyze(base);
   const campaign::Analysis new_analysis = campaign::analyze(next);
@@ -218,8 +401,12 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
         pair.base_solver_id != pair.new_solver_id || pair.base_options != pair.new_options;
 
     std::map<std::uint64_t, const campaign::Trial*> base_by_seed;
-    for (const auto* trial : b.trials)
+    for (const auto* trial : b.trials) {
       base_by_seed[trial->run.seed] = trial;
+      pair.base_failures += failed(trial->run) ? 1 : 0;
+    }
+    for (const auto* trial : n.trials)
+      pair.new_failures += failed(trial->run) ? 1 : 0;
     for (const auto* trial : n.trials) {
       const auto match = base_by_seed.find(trial->run.seed);
       if (match == base_by_seed.end()) continue;
@@ -231,9 +418,18 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
                                 "; evaluations are only comparable at one budget");
       ++pair.matched_trials;
       if (identical(match->second->run, trial->run)) ++pair.identical_trials;
+      if (!failed(match->second->run) && failed(trial->run))
+        pair.newly_failed_seeds.push_back(trial->run.seed);
     }
+    pair.failure_regression =
+        !pair.newly_failed_seeds.empty() || pair.new_failures > pair.base_failures;
 
-    pair.measures.push_back(measure("best_f", MeasureKind::quality, b.best_f, n.best_f));
+    const auto add = [&](std::string name, MeasureKind kind, const campaign::Sample& base_sample,
+                         const campaign::Sample& new_sample) {
+      pair.measures.push_back(
+          measure(std::move(name), kind, base_sample, new_sample, options, c.times_compared));
+    };
+    add("best_f", MeasureKind::quality, b.best_f, n.best_f);
     // Targets of this problem known to both sets, in BASE's order.
     for (const auto& base_target : b.targets) {
       const double target = base_target.target;
@@ -243,15 +439,13 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
                           " only in BASE, not compared");
         continue;
       }
-      pair.measures.push_back(measure("evals_to_" + format_value(target, 10), MeasureKind::quality,
-                                      base_target.evaluations, new_target->evaluations));
+      add("evals_to_" + format_value(target, 10), MeasureKind::quality, base_target.evaluations,
+          new_target->evaluations);
     }
-    pair.measures.push_back(
-        measure("wall_seconds", MeasureKind::time, b.wall_seconds, n.wall_seconds));
-    pair.measures.push_back(
-        measure("objective_seconds", MeasureKind::time, b.objective_seconds, n.objective_seconds));
-    pair.measures.push_back(
-        measure("solver_seconds", MeasureKind::time, b.solver_seconds, n.solver_seconds));
+    add("wall_seconds", MeasureKind::time, b.wall_seconds, n.wall_seconds);
+    add("cpu_seconds", MeasureKind::time, b.cpu_seconds, n.cpu_seconds);
+    add("objective_seconds", MeasureKind::time, b.objective_seconds, n.objective_seconds);
+    add("solver_seconds", MeasureKind::time, b.solver_seconds, n.solver_seconds);
     c.pairs.push_back(std::move(pair));
   }
   if (c.pairs.empty())
@@ -260,16 +454,22 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
         std::to_string(base_groups.size()) + " pairs, " + c.new_source + " " +
         std::to_string(new_groups.size()) + "; compare runs of the same campaign");
 
+  // Holm's family: the comparable measures, identical ones included (with p = 1: the family
+  // is fixed before the values are seen). A time across machines is not a hypothesis about
+  // the code, which the machine fields, not the values, decide.
   std::vector<double> p_values;
   for (const auto& pair : c.pairs)
     for (const auto& m : pair.measures)
-      p_values.push_back(m.test.p_value);
+      if (m.tested) p_values.push_back(m.test.p_value);
   const std::vector<double> adjusted = holm_adjust(p_values);
   c.tests = p_values.size();
   std::size_t next_index = 0;
   for (auto& pair : c.pairs) {
     for (auto& m : pair.measures) {
+      if (!m.tested) continue;
       m.p_adjusted = adjusted[next_index++];
+      // An identical measure needs no power: no ranking could show less difference.
+      m.underpowered = !m.identical && static_cast<double>(c.tests) * m.minimum_p > options.alpha;
       m.significant = m.p_adjusted <= options.alpha && m.change != Change::same;
       if (m.kind == MeasureKind::quality)
         m.regression = m.significant && m.change == Change::worse;
@@ -281,35 +481,43 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
 }
 
 std::string format_text(const Comparison& c) {
-  std::string out = header_line(c) + "\n" + align_columns(measure_rows(c));
+  std::string out;
+  for (const auto& line : machine_lines(c))
+    out += line + "\n";
+  if (!out.empty()) out += "\n";
+  out += header_line(c) + "\n" + align_columns(measure_rows(c));
   for (const auto& note : option_notes(c))
     out += "note: " + note + "\n";
   for (const auto& note : c.notes)
     out += "note: " + note + "\n";
+  for (const auto& line : power_lines(c))
+    out += "note: " + line + "\n";
   const auto regressions = regression_list(c);
-  if (regressions.empty()) {
-    out += "\nno regression\n";
-  } else {
-    out += '\n';
-    out += std::to_string(regressions.size());
-    out += regressions.size() == 1 ? " regression:\n" : " regressions:\n";
-    for (const auto& line : regressions)
-      out += "  " + line + "\n";
-  }
+  out += "\n" + verdict_line(c) + (regressions.empty() ? "\n" : ":\n");
+  for (const auto& line : regressions)
+    out += "  " + line + "\n";
   return out;
 }
 
 std::string format_markdown(const Comparison& c) {
   std::string out = "# gfobench compare\n\n";
+  const auto machines = machine_lines(c);
+  for (std::size_t i = 0; i < machines.size(); ++i)
+    out += i == 0 ? "**" + machines[i] + "**\n\n" : "- " + machines[i].substr(2) + "\n";
+  if (!machines.empty()) out += "\n";
   out += "- BASE: `" + c.base_source + "`\n- NEW: `" + c.new_source + "`\n";
   out += "- budget " + std::to_string(c.budget) + " evaluations; " + std::to_string(c.tests) +
          " Mann-Whitney U tests, Holm-corrected at alpha " + format_value(c.options.alpha, 6) +
+         "; ties within a relative " + format_value(c.options.tie_tolerance, 6) +
          "; time regresses above a median ratio of " + format_value(c.options.time_ratio, 6) +
          "\n\n";
   const auto regressions = regression_list(c);
-  out += regressions.empty() ? "**No regression.**\n\n"
-                             : "**" + std::to_string(regressions.size()) + " regression" +
-                                   (regressions.size() == 1 ? "" : "s") + ":**\n\n";
+  std::string verdict_text = verdict_line(c);
+  verdict_text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(verdict_text[0])));
+  out += "**" + verdict_text + (regressions.empty() ? ".**\n\n" : ":**\n\n");
+  for (const auto& line : power_lines(c))
+    out += "- " + line + "\n";
+  if (c.underpowered() > 0) out += "\n";
   for (const auto& line : regressions)
     out += "- " + line + "\n";
   if (!regressions.empty()) out += "\n";
@@ -352,6 +560,12 @@ nlohmann::json to_json(const Comparison& c) {
           {"p", m.test.p_value},
           {"p_holm", m.p_adjusted},
           {"change", change_name(m.change)},
+          {"identical", m.identical},
+          {"comparable", m.comparable},
+          {"tested", m.tested},
+          {"minimum_p", m.minimum_p},
+          {"underpowered", m.underpowered},
+          {"verdict", verdict(m)},
           {"significant", m.significant},
           {"regression", m.regression},
       });
@@ -368,17 +582,33 @@ nlohmann::json to_json(const Comparison& c) {
         {"new_trials", pair.new_trials},
         {"matched_trials", pair.matched_trials},
         {"identical_trials", pair.identical_trials},
+        {"identical", pair.identical()},
+        {"base_failures", pair.base_failures},
+        {"new_failures", pair.new_failures},
+        {"newly_failed_seeds", pair.newly_failed_seeds},
+        {"failure_regression", pair.failure_regression},
         {"regression", pair.regression()},
         {"measures", measures},
     });
   }
-  return {{"base", c.base_source},
+  const int status = exit_status(c);
+  return {{"machines_differ", !c.machine_differences.empty()},
+          {"machine_differences", c.machine_differences},
+          {"times_compared", c.times_compared},
+          {"base", c.base_source},
           {"new", c.new_source},
           {"budget", c.budget},
           {"alpha", c.options.alpha},
           {"time_ratio", c.options.time_ratio},
+          {"tie_tolerance", c.options.tie_tolerance},
           {"tests", c.tests},
           {"regressions", c.regressions()},
+          {"underpowered_tests", c.underpowered()},
+          {"inconclusive", c.inconclusive()},
+          {"status", status == kCompareRegression     ? "regression"
+                     : status == kCompareInconclusive ? "inconclusive"
+                                                      : "no regression"},
+          {"exit_status", status},
           {"pairs", pairs},
           {"notes", c.notes}};
 }

@@ -48,8 +48,29 @@ std::string_view to_string(MannWhitneyMethod method) {
   return "unknown";
 }
 
+bool tied(double a, double b, double tie_tolerance) {
+  if (a == b) return true;
+  if (!std::isfinite(a) || !std::isfinite(b)) return false;
+  return std::fabs(a - b) <= tie_tolerance * std::max(std::fabs(a), std::fabs(b));
+}
+
+double minimum_p_value(std::size_t n1, std::size_t n2) {
+  if (n1 == 0 || n2 == 0) return 1.0;
+  // 1 / C(n1 + n2, k) = prod_{i=1..k} i / (n1 + n2 - k + i), k = min(n1, n2): each factor
+  // below 1, so the product never overflows and underflows only to 0 for huge samples.
+  const std::size_t k = std::min(n1, n2), n = n1 + n2;
+  double inverse = 1.0;
+  for (std::size_t i = 1; i <= k; ++i)
+    inverse *= static_cast<double>(i) / static_cast<double>(n - k + i);
+  return std::min(1.0, 2.0 * inverse);
+}
+
 MannWhitneyResult mann_whitney_u(std::span<const double> first, std::span<const double> second,
-                                 MannWhitneyMethod method) {
+                                 MannWhitneyMethod method, double tie_tolerance) {
+  if (!(tie_tolerance >= 0.0) || !std::isfinite(tie_tolerance))
+    throw std::invalid_argument("Mann-Whitney U test: tie_tolerance is " +
+                                std::to_string(tie_tolerance) +
+                                "; expected a finite relative tolerance >= 0, such as 1e-12");
   const std::size_t n1 = first.size(), n2 = second.size(), n = n1 + n2;
   struct Item {
     double value;
@@ -75,7 +96,7 @@ MannWhitneyResult mann_whitney_u(std::span<const double> first, std::span<const 
   double tie_term = 0.0;  // sum of t^3 - t over groups of t tied values
   for (std::size_t i = 0; i < n;) {
     std::size_t j = i;
-    while (j < n && items[j].value == items[i].value)
+    while (j < n && tied(items[j].value, items[i].value, tie_tolerance))
       ++j;
     const double t = static_cast<double>(j - i);
     const double average_rank = 0.5 * static_cast<double>(i + 1 + j);  // ranks i+1..j
@@ -110,7 +131,7 @@ MannWhitneyResult mann_whitney_u(std::span<const double> first, std::span<const 
   const double variance = n1d * n2d / 12.0 * ((nd + 1.0) - tie_term / (nd * (nd - 1.0)));
   if (!(variance > 0.0)) return result;  // every value tied: no evidence of a difference
   const double z = (u_max - n1d * n2d / 2.0 - 0.5) / std::sqrt(variance);
-  result.p_value = std::clamp(2.0 * normal_upper_tail(z), 0.0, 1.0);
+  result.p_value = std::clamp(2.0 * normal_upper_tail(z), minimum_p_value(n1, n2), 1.0);
   return result;
 }
 

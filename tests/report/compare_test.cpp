@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include "tests/report/campaign_fixture.hpp"
 
@@ -66,14 +69,18 @@ TEST(Compare, TwoRunsOfTheSameCampaignShowNoRegression) {
   log_p_values(c, "same campaign twice");
   EXPECT_EQ(c.regressions(), 0u);
   ASSERT_EQ(c.pairs.size(), 4u);
-  EXPECT_EQ(c.tests, 4u * 6u);  // best_f, two targets, three times
+  EXPECT_EQ(c.tests, 4u * 7u);  // best_f, two targets, four times
+  EXPECT_TRUE(c.machine_differences.empty());
+  EXPECT_EQ(exit_status(c), kCompareNoRegression);
   for (const auto& p : c.pairs) {
     EXPECT_EQ(p.matched_trials, 10u);
     EXPECT_EQ(p.identical_trials, 10u) << p.problem << " / " << p.solver;
     EXPECT_FALSE(p.options_differ);
+    EXPECT_TRUE(p.identical());  // the same trials: every quality measure identical
     for (const auto& m : p.measures) {
       if (m.kind == MeasureKind::quality) {
         EXPECT_DOUBLE_EQ(m.test.p_value, 1.0) << m.measure;
+        EXPECT_TRUE(m.identical) << m.measure;
       }
       EXPECT_FALSE(m.regression) << p.problem << " / " << p.solver << " " << m.measure;
     }
@@ -156,8 +163,249 @@ TEST(Compare, JsonAndMarkdownCarryTheVerdict) {
   EXPECT_NE(format_markdown(c).find("REGRESSION"), std::string::npos);
 }
 
+// Synthetic result sets of one (problem, solver) pair, one trial per value, for the cases the
+// planted campaigns cannot make on demand: values in the last bit, other machines, few
+// trials, failures. No targets: the measures are best_f and the four times.
+struct Synthetic {
+  std::vector<double> best_f;
+  std::vector<double> wall_seconds;  // empty: 1 + i / 100 for trial i
+  nlohmann::json machine = {{"cpu_model", "CPU A"}, {"cores", 8}, {"compiler", "GCC 12.2.0"}};
+  std::uint64_t first_seed = 1000;
+  std::vector<std::size_t> failed;  // trials that end with Termination::failed
+};
+
+campaign::ResultSet make(const Synthetic& setup) {
+  campaign::ResultSet set;
+  set.machine = setup.machine;
+  set.campaign.name = "synthetic";
+  set.campaign.budget = 100;
+  set.campaign.problems = {"p"};
+  set.campaign.solvers = {{"s", "s", {}}};
+  for (std::size_t i = 0; i < setup.best_f.size(); ++i) {
+    campaign::Trial trial;
+    trial.label = trial.solver_id = trial.run.solver = "s";
+    trial.run.problem = "p";
+    trial.run.seed = setup.first_seed + i;
+    trial.repetition = i + 1;
+    trial.run.budget = trial.run.evaluations = 100;
+    trial.run.best_f = setup.best_f[i];
+    trial.run.termination = Termination::budget_exhausted;
+    if (std::find(setup.failed.begin(), setup.failed.end(), i) != setup.failed.end())
+      trial.run.termination = Termination::failed;
+    if (std::isfinite(trial.run.best_f)) {
+      trial.run.best_x = {0.0};
+      trial.run.trace = {{1, trial.run.best_f}};
+    }
+    const double wall =
+        setup.wall_seconds.empty() ? 1.0 + static_cast<double>(i) / 100 : setup.wall_seconds[i];
+    trial.run.wall_seconds = trial.run.cpu_seconds = wall;
+    trial.run.objective_seconds = wall / 2;
+    set.trials.push_back(trial);
+  }
+  return set;
+}
+
+std::vector<double> spread(std::size_t n, double from) {
+  std::vector<double> values(n);
+  for (std::size_t i = 0; i < n; ++i)
+    values[i] = from + static_cast<double>(i);
+  return values;
+}
+
+std::vector<double> last_bit_up(std::vector<double> values) {
+  for (double& v : values)
+    v = std::nextafter(v, std::numeric_limits<double>::infinity());
+  return values;
+}
+
+// A deterministic solver's value, one bit higher on another build: 10 trials of 0.5 against 10
+// of the next double. Without a tolerance that is complete separation of two tie groups, which
+// scipy.stats.mannwhitneyu([0.5] * 10, [nextafter(0.5, 1)] * 10, method="asymptotic") puts at
+// p = 1.5937911688066244e-05: a regression after Holm over 5 tests. Within the default relative
+// tolerance of 1e-12 the values tie: identical, no regression.
+TEST(CompareTies, LastBitDifferencesAreIdenticalNotARegression) {
+  const auto base = make({std::vector<double>(10, 0.5)});
+  const auto next = make({last_bit_up(std::vector<double>(10, 0.5))});
+  CompareOptions exact_ties;
+  exact_ties.tie_tolerance = 0.0;
+  const Comparison strict = compare_results(base, next, exact_ties);
+  const MeasureComparison& strict_best = measure(strict.pairs.at(0), "best_f");
+  EXPECT_NEAR(strict_best.test.p_value, 1.5937911688066244e-05, 1e-15);
+  EXPECT_TRUE(strict_best.regression);
+
+  const Comparison c = compare_results(base, next, {});
+  const MeasureComparison& best = measure(c.pairs.at(0), "best_f");
+  EXPECT_TRUE(best.identical);
+  EXPECT_FALSE(best.regression);
+  EXPECT_EQ(best.change, Change::same);
+  EXPECT_DOUBLE_EQ(best.test.p_value, 1.0);
+  EXPECT_TRUE(c.pairs.at(0).identical());
+  EXPECT_EQ(exit_status(c), kCompareNoRegression);  // the times are the same too
+  EXPECT_NE(format_text(c).find("best_f"), std::string::npos);
+  const auto json = to_json(c);
+  EXPECT_TRUE(json["pairs"][0]["identical"].get<bool>());
+  EXPECT_TRUE(json["pairs"][0]["measures"][0]["identical"].get<bool>());
+  EXPECT_EQ(json["pairs"][0]["measures"][0]["verdict"], "identical");
+  EXPECT_NE(format_markdown(c).find("| identical |"), std::string::npos);
+  // Spread values, each one bit up: identical one by one.
+  const auto spread_base = make({spread(10, 1.0)});
+  const auto spread_next = make({last_bit_up(spread(10, 1.0))});
+  EXPECT_TRUE(
+      measure(compare_results(spread_base, spread_next, {}).pairs.at(0), "best_f").identical);
+  // A real difference is not swallowed: 1e-9 relative is above the tolerance.
+  auto shifted = spread(10, 1.0);
+  for (double& v : shifted)
+    v *= 1.0 + 1e-9;
+  EXPECT_FALSE(
+      measure(compare_results(spread_base, make({shifted}), {}).pairs.at(0), "best_f").identical);
+}
+
+// The line that names the verdict "identical" in the text table.
+TEST(CompareTies, TextSaysIdentical) {
+  const auto base = make({std::vector<double>(5, 2.0)});
+  const Comparison c = compare_results(base, base, {});
+  const std::string text = format_text(c);
+  const auto line = text.find("best_f");
+  ASSERT_NE(line, std::string::npos);
+  EXPECT_NE(text.substr(line, text.find('\n', line) - line).find("identical"), std::string::npos)
+      << text;
+}
+
+nlohmann::json other_machine() {
+  return {{"cpu_model", "CPU B"}, {"cores", 8}, {"compiler", "GCC 12.2.0"}};
+}
+
+// NEW ten times slower, 10 against 10 trials: complete separation, exact p = 2 / C(20, 10).
+TEST(CompareMachines, TimesFromAnotherMachineAreNotRegressions) {
+  const auto base = make({spread(10, 1.0)});
+  Synthetic slow{spread(10, 1.0)};
+  for (std::size_t i = 0; i < 10; ++i)
+    slow.wall_seconds.push_back(10.0 + static_cast<double>(i));
+  const Comparison same_machine = compare_results(base, make(slow), {});
+  EXPECT_TRUE(measure(same_machine.pairs.at(0), "wall_seconds").regression);  // the control
+
+  slow.machine = other_machine();
+  const Comparison c = compare_results(base, make(slow), {});
+  ASSERT_EQ(c.machine_differences.size(), 1u);
+  EXPECT_EQ(c.machine_differences[0], "cpu_model: BASE CPU A, NEW CPU B");
+  EXPECT_FALSE(c.times_compared);
+  for (const auto& m : c.pairs.at(0).measures) {
+    EXPECT_EQ(m.comparable, m.kind == MeasureKind::quality) << m.measure;
+    EXPECT_FALSE(m.regression) << m.measure;
+  }
+  EXPECT_EQ(c.tests, 1u);  // best_f alone
+  EXPECT_EQ(exit_status(c), kCompareNoRegression);
+  // Said first, in every output.
+  EXPECT_EQ(format_text(c).rfind("DIFFERENT MACHINES", 0), 0u) << format_text(c);
+  EXPECT_EQ(format_markdown(c).find("DIFFERENT MACHINES"),
+            std::string("# gfobench compare\n\n**").size());
+  EXPECT_TRUE(to_json(c)["machines_differ"].get<bool>());
+  EXPECT_NE(format_text(c).find("not comparable"), std::string::npos);
+
+  CompareOptions across;
+  across.compare_times_across_machines = true;
+  const Comparison forced = compare_results(base, make(slow), across);
+  EXPECT_TRUE(forced.times_compared);
+  EXPECT_TRUE(measure(forced.pairs.at(0), "wall_seconds").regression);
+}
+
+TEST(CompareMachines, EachFieldAndLibraryCounts) {
+  const auto base = make({spread(4, 1.0)});
+  Synthetic other{spread(4, 1.0)};
+  other.machine["libraries"] = {{"nlopt", "2.7.1"}};
+  other.machine.erase("compiler");
+  const auto c = compare_results(base, make(other), {});
+  ASSERT_EQ(c.machine_differences.size(), 2u);
+  EXPECT_EQ(c.machine_differences[0], "compiler: BASE GCC 12.2.0, NEW (missing)");
+  EXPECT_EQ(c.machine_differences[1], "libraries/nlopt: BASE (missing), NEW 2.7.1");
+  // date, commit and kernel are not machine identity.
+  Synthetic later{spread(4, 1.0)};
+  later.machine["date"] = "2030-01-01T00:00:00Z";
+  later.machine["gfobench_commit"] = "abc";
+  EXPECT_TRUE(compare_results(base, make(later), {}).machine_differences.empty());
+}
+
+// 3 against 3: the smallest two-sided p of the test is 2 / C(6, 3) = 2 / 20 = 0.1 (one of the
+// 20 equally likely rankings, and its mirror), above alpha 0.05 before any correction: a
+// complete separation is no regression, and compare must say it cannot tell.
+TEST(ComparePower, ThreeAgainstThreeIsInconclusive) {
+  const auto base = make({{1.0, 2.0, 3.0}});
+  const auto worse = make({{10.0, 20.0, 30.0}});
+  const Comparison c = compare_results(base, worse, {});
+  const MeasureComparison& best = measure(c.pairs.at(0), "best_f");
+  EXPECT_NEAR(best.minimum_p, 0.1, 1e-15);
+  EXPECT_NEAR(best.test.p_value, 0.1, 1e-15);
+  EXPECT_TRUE(best.underpowered);
+  EXPECT_FALSE(best.regression);
+  EXPECT_TRUE(c.inconclusive());
+  EXPECT_EQ(exit_status(c), kCompareInconclusive);
+  const std::string text = format_text(c);
+  EXPECT_NE(text.find("3 BASE against 3 NEW trials give p >= 2 / C(6, 3) = 0.1"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("inconclusive"), std::string::npos);
+  EXPECT_EQ(to_json(c)["status"], "inconclusive");
+  EXPECT_EQ(to_json(c)["exit_status"], 3);
+  // Identical values need no power: the same 3 against 3 is a clean "no regression".
+  EXPECT_EQ(exit_status(compare_results(base, base, {})), kCompareNoRegression);
+}
+
+// 5 against 5: 2 / C(10, 5) = 2 / 252 = 0.00794; times 5 tests (best_f and four times) that is
+// 0.0397 <= 0.05, so a complete separation is a regression. With 7 tests (two targets more) it
+// would be 0.0556: underpowered.
+TEST(ComparePower, FiveAgainstFiveReachesSignificanceAtFiveTests) {
+  const auto base = make({{1.0, 2.0, 3.0, 4.0, 5.0}});
+  const auto worse = make({{10.0, 20.0, 30.0, 40.0, 50.0}});
+  const Comparison c = compare_results(base, worse, {});
+  EXPECT_EQ(c.tests, 5u);
+  const MeasureComparison& best = measure(c.pairs.at(0), "best_f");
+  EXPECT_NEAR(best.minimum_p, 2.0 / 252.0, 1e-15);
+  EXPECT_FALSE(best.underpowered);
+  EXPECT_TRUE(best.regression);
+  EXPECT_EQ(exit_status(c), kCompareRegression);
+  CompareOptions strict;
+  strict.alpha = 0.0397;  // just below 5 * 2 / 252 = 0.03968...: 0.0397 still reaches
+  EXPECT_FALSE(measure(compare_results(base, worse, strict).pairs.at(0), "best_f").underpowered);
+  strict.alpha = 0.0396;
+  EXPECT_TRUE(measure(compare_results(base, worse, strict).pairs.at(0), "best_f").underpowered);
+}
+
+TEST(CompareFailures, ATrialThatNowFailsIsARegression) {
+  const auto base = make({spread(10, 1.0)});
+  Synthetic broken{spread(10, 1.0)};
+  broken.failed = {3};  // recorded failure, with a value found before failing
+  const Comparison c = compare_results(base, make(broken), {});
+  const PairComparison& pair = c.pairs.at(0);
+  EXPECT_FALSE(measure(pair, "best_f").regression);  // one value of ten: no significant shift
+  EXPECT_EQ(pair.newly_failed_seeds, std::vector<std::uint64_t>{1003});
+  EXPECT_TRUE(pair.failure_regression);
+  EXPECT_EQ(c.regressions(), 1u);
+  EXPECT_EQ(exit_status(c), kCompareRegression);
+  EXPECT_NE(format_text(c).find("succeeded in BASE, failed in NEW: 1 (seeds 1003)"),
+            std::string::npos)
+      << format_text(c);
+
+  Synthetic infeasible{spread(10, 1.0)};
+  infeasible.best_f[7] = std::numeric_limits<double>::infinity();  // no feasible point
+  const Comparison none = compare_results(base, make(infeasible), {});
+  EXPECT_EQ(none.pairs.at(0).newly_failed_seeds, std::vector<std::uint64_t>{1007});
+  EXPECT_EQ(exit_status(none), kCompareRegression);
+
+  // Other seeds: more failures than in BASE all the same.
+  infeasible.first_seed = 5000;
+  const Comparison unmatched = compare_results(base, make(infeasible), {});
+  EXPECT_EQ(unmatched.pairs.at(0).matched_trials, 0u);
+  EXPECT_TRUE(unmatched.pairs.at(0).failure_regression);
+  // Even at 3 against 3, where no p-value can be significant.
+  Synthetic few{{1.0, 2.0, 3.0}};
+  const auto few_base = make(few);
+  few.failed = {0};
+  EXPECT_EQ(exit_status(compare_results(few_base, make(few), {})), kCompareRegression);
+  // A trial that failed in BASE and fails again is no regression.
+  EXPECT_FALSE(compare_results(make(broken), make(broken), {}).pairs.at(0).failure_regression);
+}
+
 #ifdef GFOBENCH_PATH
-// The exit status of `gfobench compare`: 0 clean, 1 regression, 2 bad input.
+// The exit status of `gfobench compare`: 0 clean, 1 regression, 2 bad input, 3 inconclusive.
 TEST(CompareCommand, ExitStatus) {
   const auto dir =
       std::filesystem::temp_directory_path() /
@@ -180,6 +428,21 @@ TEST(CompareCommand, ExitStatus) {
   other_budget.campaign.budget = 5000;
   campaign::save_results_atomically(other_budget, dir / "budget.json");
   EXPECT_EQ(run(base + " " + (dir / "budget.json").string()), 2);
+  campaign::save_results_atomically(make({{1.0, 2.0, 3.0}}), dir / "few.json");
+  campaign::save_results_atomically(make({{10.0, 20.0, 30.0}}), dir / "few_worse.json");
+  EXPECT_EQ(run((dir / "few.json").string() + " " + (dir / "few_worse.json").string()), 3);
+  EXPECT_EQ(run((dir / "few.json").string() + " " + (dir / "few.json").string()), 0);
+  EXPECT_EQ(run(base + " " + base + " --tie-tolerance -1"), 2);
+  Synthetic slow{spread(10, 1.0)};
+  for (std::size_t i = 0; i < 10; ++i)
+    slow.wall_seconds.push_back(10.0 + static_cast<double>(i));
+  slow.machine = other_machine();
+  campaign::save_results_atomically(make({spread(10, 1.0)}), dir / "fast.json");
+  campaign::save_results_atomically(make(slow), dir / "slow_elsewhere.json");
+  const std::string pair =
+      (dir / "fast.json").string() + " " + (dir / "slow_elsewhere.json").string();
+  EXPECT_EQ(run(pair), 0);
+  EXPECT_EQ(run(pair + " --compare-times-across-machines"), 1);
   std::filesystem::remove_all(dir);
 }
 

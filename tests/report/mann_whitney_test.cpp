@@ -141,6 +141,61 @@ TEST(MannWhitney, InfinityRanksLastAndNaNIsRefused) {
   EXPECT_THROW(mann_whitney_u(with_nan, solved), std::invalid_argument);
 }
 
+// The smallest two-sided p at n1, n2 is 2 / C(n1 + n2, n1), worked by hand: C(6, 3) = 20,
+// C(10, 5) = 252, C(11, 4) = 330, C(20, 10) = 184756, C(4, 1) = 4; 2 / C(2, 1) = 1.
+TEST(MannWhitney, MinimumPValueFromItsDefinition) {
+  EXPECT_NEAR(minimum_p_value(3, 3), 2.0 / 20.0, 1e-17);
+  EXPECT_NEAR(minimum_p_value(5, 5), 2.0 / 252.0, 1e-17);
+  EXPECT_NEAR(minimum_p_value(4, 7), 2.0 / 330.0, 1e-17);
+  EXPECT_NEAR(minimum_p_value(7, 4), 2.0 / 330.0, 1e-17);
+  EXPECT_NEAR(minimum_p_value(10, 10), 2.0 / 184756.0, 1e-20);
+  EXPECT_NEAR(minimum_p_value(1, 3), 0.5, 1e-17);
+  EXPECT_DOUBLE_EQ(minimum_p_value(1, 1), 1.0);
+  EXPECT_DOUBLE_EQ(minimum_p_value(0, 5), 1.0);
+  // It is what the exact test gives at complete separation, through its own counts.
+  for (std::size_t n1 : {2u, 3u, 5u, 8u})
+    for (std::size_t n2 : {2u, 4u, 9u}) {
+      std::vector<double> low(n1), high(n2);
+      for (std::size_t i = 0; i < n1; ++i)
+        low[i] = static_cast<double>(i);
+      for (std::size_t i = 0; i < n2; ++i)
+        high[i] = 100.0 + static_cast<double>(i);
+      EXPECT_NEAR(mann_whitney_u(low, high, MannWhitneyMethod::exact).p_value,
+                  minimum_p_value(n1, n2), 1e-12 * minimum_p_value(n1, n2))
+          << n1 << " x " << n2;
+    }
+}
+
+// scipy.stats.mannwhitneyu([1, 1, 1], [0, 0, 0], method="asymptotic") gives
+// p = 0.04685417760387376, below the 0.1 no ranking of 3 against 3 can go under: the
+// approximation is held at that floor.
+TEST(MannWhitney, AsymptoticNeverBelowTheSmallestPossible) {
+  const std::vector<double> ones(3, 1.0), zeros(3, 0.0);
+  const auto r = mann_whitney_u(ones, zeros, MannWhitneyMethod::asymptotic);
+  EXPECT_DOUBLE_EQ(r.u_first, 9.0);
+  EXPECT_NEAR(r.p_value, 0.1, 1e-15);
+  EXPECT_EQ(r.method, MannWhitneyMethod::asymptotic);
+}
+
+TEST(MannWhitney, TieTolerance) {
+  const std::vector<double> a = {1.0, 2.0, 3.0};
+  std::vector<double> b = a;
+  for (double& v : b)
+    v = std::nextafter(v, 10.0);
+  EXPECT_FALSE(mann_whitney_u(a, b).ties);
+  const auto tolerant = mann_whitney_u(a, b, MannWhitneyMethod::auto_select, 1e-12);
+  EXPECT_TRUE(tolerant.ties);
+  EXPECT_DOUBLE_EQ(tolerant.u_first, 4.5);  // every pair tied: n1 n2 / 2
+  EXPECT_DOUBLE_EQ(tolerant.p_value, 1.0);
+  EXPECT_TRUE(tied(1.0, 1.0 + 1e-13, 1e-12));
+  EXPECT_FALSE(tied(1.0, 1.0 + 1e-11, 1e-12));
+  EXPECT_FALSE(tied(0.0, 1e-300, 1e-12));  // relative: nothing ties with 0 but 0
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(tied(inf, inf, 1e-12));
+  EXPECT_FALSE(tied(1e300, inf, 1e-12));
+  EXPECT_THROW(mann_whitney_u(a, b, MannWhitneyMethod::auto_select, -1.0), std::invalid_argument);
+}
+
 // Holm (1979) by hand: p = (0.01, 0.04, 0.03, 0.005), m = 4. Sorted 0.005, 0.01, 0.03, 0.04
 // scaled by 4, 3, 2, 1: 0.02, 0.03, 0.06, 0.04 -> monotone 0.02, 0.03, 0.06, 0.06.
 TEST(Holm, StepDownByHand) {
