@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets with clang, AddressSanitizer and UndefinedBehaviorSanitizer in
 # build-fuzz/, and runs each for GFO_FUZZ_SECONDS (default 60) on a copy of its corpus in
 # tests/fuzz/corpus/. Exits non-zero when a fuzzer finds a crash (the input is kept in
-# build-fuzz/crashes/).
+# build-fuzz/crashes/). The corpus folder of each target is tests/fuzz/corpus/TARGET.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GFO_WITH_CHECKS=1 scripts/install-deps.sh
