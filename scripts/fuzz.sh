@@ -6,10 +6,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GFO_WITH_CHECKS=1 scripts/install-deps.sh
+# ccache when the machine has it (a clean CI machine does not: the build is then a full one).
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 seconds=${GFO_FUZZ_SECONDS:-60}
 sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_COMPILER=clang++ -DGFO_NATIVE=OFF -DGFO_BUILD_FUZZERS=ON \
+  -DCMAKE_CXX_COMPILER=clang++ -DGFO_NATIVE=OFF "${launcher[@]}" -DGFO_BUILD_FUZZERS=ON \
   -DGFO_BUILD_TESTS=OFF -DGFO_BUILD_BENCHMARKS=OFF -DGFO_BUILD_PROGRAM=OFF -DGFO_INSTALL=OFF \
   -DCMAKE_CXX_FLAGS="$sanitizers -fsanitize=fuzzer-no-link" >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target campaign_file_fuzzer results_fuzzer
