@@ -332,12 +332,18 @@ class CampaignTest(unittest.TestCase):
         command = [program] if program else [sys.executable, "-m", "gfobench"]
         compared = subprocess.run(command + ["compare", one, two, "--format", "json"],
                                   capture_output=True, text=True)
-        self.assertEqual(compared.returncode, 0, compared.stderr)
-        pairs = {(p["problem"], p["solver"]): p for p in json.loads(compared.stdout)["pairs"]}
+        # 3 trials against 3 cannot show a change in time (p >= 2 / C(6, 3) = 0.1): no
+        # regression, but inconclusive, exit status 3; the quality measures are identical.
+        self.assertEqual(compared.returncode, 3, compared.stderr)
+        report = json.loads(compared.stdout)
+        self.assertEqual(report["status"], "inconclusive")
+        self.assertEqual(report["regressions"], 0)
+        pairs = {(p["problem"], p["solver"]): p for p in report["pairs"]}
         self.assertEqual(len(pairs), 6)
         for key, pair in pairs.items():
             self.assertEqual(pair["matched_trials"], 3, key)
             self.assertEqual(pair["identical_trials"], 3, key)
+            self.assertTrue(pair["identical"], key)
         self.assertEqual(pairs[("branin", "rs-batch")]["new_solver_id"], "test-random-search")
 
     def test_a_rerun_resumes_and_the_journal_names_the_module(self):

@@ -83,14 +83,15 @@ TEST(Renderers, CompareMeasuresAreTheAnalysisSamples) {
   std::vector<std::string> names;
   for (const auto& m : pair.measures)
     names.push_back(m.measure);
-  EXPECT_EQ(names,
-            (std::vector<std::string>{"best_f", "evals_to_5", "evals_to_2", "evals_to_0.5",
-                                      "wall_seconds", "objective_seconds", "solver_seconds"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"best_f", "evals_to_5", "evals_to_2", "evals_to_0.5",
+                                             "wall_seconds", "cpu_seconds", "objective_seconds",
+                                             "solver_seconds"}));
   const std::vector<const campaign::Sample*> samples = {&group.best_f,
                                                         &group.targets[0].evaluations,
                                                         &group.targets[1].evaluations,
                                                         &group.targets[2].evaluations,
                                                         &group.wall_seconds,
+                                                        &group.cpu_seconds,
                                                         &group.objective_seconds,
                                                         &group.solver_seconds};
   for (std::size_t i = 0; i < samples.size(); ++i) {
