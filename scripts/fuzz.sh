@@ -16,7 +16,7 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DGFO_BUILD_TESTS=OFF -DGFO_BUILD_BENCHMARKS=OFF -DGFO_BUILD_PROGRAM=OFF -DGFO_INSTALL=OFF \
   -DCMAKE_CXX_FLAGS="$sanitizers -fsanitize=fuzzer-no-link" >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target campaign_file_fuzzer results_fuzzer
-mkdir -p build-fuzz/crashes
+rm -rf build-fuzz/crashes && mkdir -p build-fuzz/crashes
 status=0
 for target in campaign_file results; do
   work=build-fuzz/corpus-$target
