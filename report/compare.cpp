@@ -111,29 +111,31 @@ std::string json_text(const nlohmann::json* value) {
 // The machine fields that make times comparable, by the contract; libraries one by one.
 std::vector<std::string> machine_differences(const nlohmann::json& base,
                                              const nlohmann::json& next) {
-  const auto get = [](const nlohmann::json& machine,
-                      const nlohmann::json::json_pointer& where) -> const nlohmann::json* {
-    return machine.is_object() && machine.contains(where) ? &machine.at(where) : nullptr;
+  // The value under `key` of an object, or nullptr; names are looked up, never parsed.
+  const auto member = [](const nlohmann::json* object,
+                         const std::string& key) -> const nlohmann::json* {
+    if (object == nullptr || !object->is_object()) return nullptr;
+    const auto found = object->find(key);
+    return found == object->end() ? nullptr : &*found;
   };
-  std::vector<std::string> fields = {"cpu_model", "cores",          "os",
-                                     "compiler",  "compiler_flags", "build_type"};
-  std::set<std::string> libraries;
-  for (const auto* machine : {&base, &next})
-    if (machine->is_object() && machine->contains("libraries") &&
-        machine->at("libraries").is_object())
-      for (const auto& [name, version] : machine->at("libraries").items())
-        libraries.insert(name);
-  if (libraries.empty()) fields.push_back("libraries");
-  for (const auto& name : libraries)
-    fields.push_back("libraries/" + name);
   std::vector<std::string> differences;
-  for (const auto& field : fields) {
-    const nlohmann::json::json_pointer where("/" + field);
-    const nlohmann::json* a = get(base, where);
-    const nlohmann::json* b = get(next, where);
-    if ((a == nullptr && b == nullptr) || (a != nullptr && b != nullptr && *a == *b)) continue;
-    differences.push_back(field + ": BASE " + json_text(a) + ", NEW " + json_text(b));
-  }
+  const auto check = [&](const std::string& name, const nlohmann::json* a,
+                         const nlohmann::json* b) {
+    if ((a == nullptr && b == nullptr) || (a != nullptr && b != nullptr && *a == *b)) return;
+    differences.push_back(name + ": BASE " + json_text(a) + ", NEW " + json_text(b));
+  };
+  for (const char* field : {"cpu_model", "cores", "os", "compiler", "compiler_flags", "build_type"})
+    check(field, member(&base, field), member(&next, field));
+  const nlohmann::json* base_libraries = member(&base, "libraries");
+  const nlohmann::json* new_libraries = member(&next, "libraries");
+  std::set<std::string> names;
+  for (const auto* libraries : {base_libraries, new_libraries})
+    if (libraries != nullptr && libraries->is_object())
+      for (const auto& [name, version] : libraries->items())
+        names.insert(name);
+  if (names.empty()) check("libraries", base_libraries, new_libraries);
+  for (const auto& name : names)
+    check("libraries/" + name, member(base_libraries, name), member(new_libraries, name));
   return differences;
 }
 
