@@ -36,6 +36,7 @@ add_subdirectory(problems)
 add_subdirectory(solvers)
 add_subdirectory(campaign)
 add_subdirectory(report)
+add_subdirectory(studio)
 add_subdirectory(cli)
 
 # Everything at once: what an outside project links.
@@ -43,7 +44,7 @@ add_library(gfo_gfobench INTERFACE)
 add_library(gfobench::gfobench ALIAS gfo_gfobench)
 set_target_properties(gfo_gfobench PROPERTIES EXPORT_NAME gfobench)
 target_link_libraries(gfo_gfobench INTERFACE gfo_common gfo_problems gfo_solvers gfo_campaign
-  gfo_report gfo_cli)
+  gfo_report gfo_studio gfo_cli)
 
 if(GFO_BUILD_PYTHON)
   add_subdirectory(python)

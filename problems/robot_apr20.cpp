@@ -353,12 +353,50 @@ RobotApr20Config robot_apr20_config_of(std::string_view problem_id) {
                              : parse_parameter_list(problem_id.substr(colon + 1)),
                          "problem '" + std::string(problem_id.substr(0, colon)) + "'");
   RobotApr20Config config = read_robot_apr20_config(*case_number, reader);
+  read_robot_apr20_box(config, reader);  // the box is no part of the model, but of the id
   reader.finish();
   return config;
 }
 
+RobotApr20Box robot_apr20_table1_box(bool spring2) {
+  // Table 1.
+  RobotApr20Box box;
+  box.variables = {{"k1", "N/m"}, {"l01", "m"}, {"lx1", "m"}, {"ly1", "m"}, {"phi10", "rad"}};
+  box.lower = {0.0, 0.15, -0.08, 0.035, -0.3491};
+  box.upper = {4'000'000.0, 0.4, 0.08, 0.234, 0.3491};
+  if (spring2) {
+    box.variables.insert(
+        box.variables.end(),
+        {{"k2", "N/m"}, {"l02", "m"}, {"lx2", "m"}, {"ly2", "m"}, {"phi20", "rad"}});
+    box.lower.insert(box.lower.end(), {0.0, 0.1, -0.04, 0.024, 2.7925});
+    box.upper.insert(box.upper.end(), {600'000.0, 0.45, 0.04, 0.18, 3.4906});
+  }
+  return box;
+}
+
+RobotApr20Box read_robot_apr20_box(const RobotApr20Config& config, ParameterReader& p) {
+  const RobotApr20Box table1 = robot_apr20_table1_box(config.spring2);
+  RobotApr20Box box = table1;
+  for (std::size_t i = 0; i < box.variables.size(); ++i) {
+    const std::string& name = box.variables[i].name;
+    const std::string unit = " [" + box.variables[i].unit + "]";
+    box.lower[i] = p.real(name + "_min", table1.lower[i],
+                          "search interval of " + name + ", lower end" + unit + " (Table 1)",
+                          table1.lower[i], table1.upper[i]);
+    box.upper[i] = p.real(name + "_max", table1.upper[i],
+                          "search interval of " + name + ", upper end" + unit + " (Table 1)",
+                          table1.lower[i], table1.upper[i]);
+    if (box.lower[i] > box.upper[i])
+      throw std::invalid_argument(p.owner() + ": parameter '" + name + "_min' is '" +
+                                  format_real(box.lower[i]) + "'; expected at most " + name +
+                                  "_max = " + format_real(box.upper[i]));
+  }
+  return box;
+}
+
 Problem make_robot_apr20(int case_number, ParameterReader& p) {
   const RobotApr20Config c = read_robot_apr20_config(case_number, p);
+  RobotApr20Box box = read_robot_apr20_box(c, p);
   auto model = std::make_shared<const RobotApr20Model>(c);
 
   Problem problem;
@@ -375,17 +413,9 @@ Problem make_robot_apr20(int case_number, ParameterReader& p) {
       "point in the geometric reading, and in the printed one wherever each spring's anchor lies "
       "above its lever end (b2 > 0, a1 > 0; elsewhere the printed arctan reverses that spring's "
       "force)";
-  // Table 1.
-  problem.variables = {{"k1", "N/m"}, {"l01", "m"}, {"lx1", "m"}, {"ly1", "m"}, {"phi10", "rad"}};
-  problem.lower = {0.0, 0.15, -0.08, 0.035, -0.3491};
-  problem.upper = {4'000'000.0, 0.4, 0.08, 0.234, 0.3491};
-  if (c.spring2) {
-    problem.variables.insert(
-        problem.variables.end(),
-        {{"k2", "N/m"}, {"l02", "m"}, {"lx2", "m"}, {"ly2", "m"}, {"phi20", "rad"}});
-    problem.lower.insert(problem.lower.end(), {0.0, 0.1, -0.04, 0.024, 2.7925});
-    problem.upper.insert(problem.upper.end(), {600'000.0, 0.45, 0.04, 0.18, 3.4906});
-  }
+  problem.variables = std::move(box.variables);
+  problem.lower = std::move(box.lower);
+  problem.upper = std::move(box.upper);
   problem.lower_bound = 0.0;  // every force vanishes in the ideal balancing (Section 1)
   // The best known design is the better, under this configuration, of Table 2's and the one
   // gfobench established for the paper's configuration.
@@ -401,6 +431,13 @@ Problem make_robot_apr20(int case_number, ParameterReader& p) {
   if (established_fav < problem.best_known->value)
     problem.best_known =
         BestKnown{established_fav, std::move(established.design), std::move(established.how_found)};
+  // In a narrowed box the best known design may lie outside: then nothing is known.
+  for (std::size_t i = 0; i < problem.dimension(); ++i)
+    if (!(problem.best_known->x[i] >= problem.lower[i] &&
+          problem.best_known->x[i] <= problem.upper[i])) {
+      problem.best_known.reset();
+      break;
+    }
   problem.objective = [model](std::span<const double> x) { return model->average_force(x); };
   return problem;
 }

@@ -154,7 +154,20 @@ class RobotApr20Model {
 // `gfobench describe robot-apr20-case1` (grid, arctan and every specified value) applied.
 RobotApr20Config read_robot_apr20_config(int case_number, ParameterReader& parameters);
 
-// The registry's factory: the problem of read_robot_apr20_config's configuration.
+// The design variables with their search intervals. Table 1's box by default; parameters
+// <variable>_min and <variable>_max (k1_min=1e6,phi10_max=0.2) narrow an interval within it, as
+// GOOD's user narrowed the intervals between runs (Section 3.1).
+struct RobotApr20Box {
+  std::vector<Variable> variables;
+  std::vector<double> lower, upper;
+};
+RobotApr20Box robot_apr20_table1_box(bool spring2);
+// Table 1's box with the parameters above applied; throws std::invalid_argument for an end
+// outside Table 1's interval or a lower end above the upper one.
+RobotApr20Box read_robot_apr20_box(const RobotApr20Config& config, ParameterReader& parameters);
+
+// The registry's factory: the problem of read_robot_apr20_config's configuration over the box
+// of read_robot_apr20_box. A best known design outside that box is not given.
 Problem make_robot_apr20(int case_number, ParameterReader& parameters);
 
 // 1..4 for ids robot-apr20-case1..4 (with or without parameters after ':'), nullopt otherwise.
