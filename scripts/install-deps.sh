@@ -8,9 +8,15 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   gnuplot-nox
   pybind11-dev python3-dev python3-numpy python3-scipy
+  libcpp-httplib-dev
 )
 # The report test opens the HTML report in a real browser.
 if [[ "${GFO_WITH_BROWSER:-0}" == 1 ]]; then packages+=(chromium); fi
+# The studio's browser test drives chromium with puppeteer-core, installed by npm (any node
+# and npm will do: Debian's, unless the machine has its own).
+if [[ "${GFO_WITH_BROWSER:-0}" == 1 ]] && ! command -v npm > /dev/null; then
+  packages+=(nodejs npm)
+fi
 # The CI checks: clang's sanitizers and libFuzzer, python3 for comparing result sets.
 if [[ "${GFO_WITH_CHECKS:-0}" == 1 ]]; then packages+=(clang libclang-rt-14-dev python3); fi
 

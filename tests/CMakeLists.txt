@@ -97,3 +97,5 @@ if(TARGET gfo_python)
 endif()
 gfo_test(test_solver_options solvers/options_test.cpp)
 target_link_libraries(test_solver_options PRIVATE gfobench::cli)
+# The teaching page's server and page (studio/).
+add_subdirectory(studio)
