@@ -46,23 +46,32 @@ void run_studio(const StudioArguments& arguments) {
 void add_studio_command(CLI::App& app) {
   auto arguments = std::make_shared<StudioArguments>();
   auto* command = app.add_subcommand(
-      "studio", "serve the teaching page: watch solvers search 2-D problems, reduce GOOD's "
-                "intervals on the APR 20 robot (open the address it prints)");
+      "studio",
+      "serve the teaching page: watch solvers search 2-D problems, reduce GOOD's "
+      "intervals on the APR 20 robot (open the address it prints)");
   command->add_option("--port", arguments->options.port, "TCP port; 0 picks a free one")
       ->capture_default_str()
       ->check(CLI::Range(0, 65535));
-  command->add_option("--host", arguments->options.host,
-                      "address to listen on (127.0.0.1: this machine only)")
+  command
+      ->add_option("--host", arguments->options.host,
+                   "address to listen on (127.0.0.1: this machine only)")
       ->capture_default_str();
   command->add_option("--web-root", arguments->web_root,
                       "folder of the page's files (default: share/gfobench/studio beside the "
                       "program)");
-  command->add_option("--max-budget", arguments->options.limits.max_budget,
-                      "evaluations a run may ask for")
+  command
+      ->add_option("--max-budget", arguments->options.limits.max_budget,
+                   "evaluations a robot round may ask for")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000000));
-  command->add_option("--max-seconds", arguments->options.limits.max_run_seconds,
-                      "wall time of one run, in seconds")
+  command
+      ->add_option("--max-search-budget", arguments->options.limits.max_search_budget,
+                   "evaluations a watched run may ask for (every point goes to the page)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
+  command
+      ->add_option("--max-seconds", arguments->options.limits.max_run_seconds,
+                   "wall time of one run, in seconds")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 3600.0));
   command->callback([arguments] { run_studio(*arguments); });

@@ -72,7 +72,8 @@ void check_fields(const json& body, std::initializer_list<const char*> known) {
 
 std::string string_field(const json& body, const char* name) {
   const auto found = body.find(name);
-  if (found == body.end()) refuse(std::string("field '") + name + "' is missing; expected a string");
+  if (found == body.end())
+    refuse(std::string("field '") + name + "' is missing; expected a string");
   if (!found->is_string()) refuse(std::string("field '") + name + "' is not a string");
   return found->get<std::string>();
 }
@@ -168,7 +169,9 @@ std::unique_ptr<Solver> build_solver(const std::string& id, const ParameterMap& 
 
 // ---- Writing results.
 
-json number_or_null(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+json number_or_null(double value) {
+  return std::isfinite(value) ? json(value) : json(nullptr);
+}
 
 json run_summary(const RunResult& result) {
   json trace = json::array();
@@ -292,8 +295,9 @@ json robot_case_json(const RobotCase& state) {
           {"problem", "robot-apr20-case" + std::to_string(state.case_number)},
           {"variables", variables_json(box.variables)},
           {"table1", {{"lower", box.lower}, {"upper", box.upper}}},
-          {"table2", {{"design", robot_apr20_table2_design(state.case_number)},
-                      {"fav", number_or_null(table2_fav)}}},
+          {"table2",
+           {{"design", robot_apr20_table2_design(state.case_number)},
+            {"fav", number_or_null(table2_fav)}}},
           {"intervals", {{"lower", state.lower}, {"upper", state.upper}}},
           {"rounds", state.rounds},
           {"best_designs", designs_json(state.best)}};
@@ -370,14 +374,14 @@ struct Api::State {
     for (const auto& id : listed_problem_ids()) {
       const Problem problem = make_problem(id);
       if (problem.dimension() != 2 || problem.is_constrained()) continue;
-      search.push_back({{"id", problem.id},
-                        {"description", problem.description},
-                        {"lower", problem.lower},
-                        {"upper", problem.upper},
-                        {"best_known", problem.best_known
-                                           ? json{{"value", problem.best_known->value},
-                                                  {"x", problem.best_known->x}}
-                                           : json(nullptr)}});
+      search.push_back(
+          {{"id", problem.id},
+           {"description", problem.description},
+           {"lower", problem.lower},
+           {"upper", problem.upper},
+           {"best_known", problem.best_known ? json{{"value", problem.best_known->value},
+                                                    {"x", problem.best_known->x}}
+                                             : json(nullptr)}});
     }
     json robot = json::array();
     for (int c = 1; c <= 4; ++c) {
@@ -482,7 +486,8 @@ struct Api::State {
         bool busy = false;
         for (const auto& [id, job] : it->second->jobs)
           busy = busy || job->status == "queued" || job->status == "running";
-        if (!busy && (oldest == sessions.end() || it->second->last_used < oldest->second->last_used))
+        if (!busy &&
+            (oldest == sessions.end() || it->second->last_used < oldest->second->last_used))
           oldest = it;
       }
       if (oldest == sessions.end())
@@ -539,20 +544,21 @@ struct Api::State {
       }
       z.push_back(std::move(row));
     }
-    return json_reply({{"problem", problem.id},
-                       {"lower", problem.lower},
-                       {"upper", problem.upper},
-                       {"x", xs},
-                       {"y", ys},
-                       {"z", z},
-                       {"best_known", problem.best_known ? json{{"value", problem.best_known->value},
-                                                                {"x", problem.best_known->x}}
-                                                         : json(nullptr)}});
+    return json_reply(
+        {{"problem", problem.id},
+         {"lower", problem.lower},
+         {"upper", problem.upper},
+         {"x", xs},
+         {"y", ys},
+         {"z", z},
+         {"best_known", problem.best_known ? json{{"value", problem.best_known->value},
+                                                  {"x", problem.best_known->x}}
+                                           : json(nullptr)}});
   }
 
-  RunOptions run_options(const json& body) {
+  RunOptions run_options(const json& body, std::uint64_t max_budget) {
     RunOptions options;
-    options.budget = whole_field(body, "budget", 1000, 1, limits.max_budget, " (the studio's cap)");
+    options.budget = whole_field(body, "budget", 1000, 1, max_budget, " (the studio's cap)");
     options.seed = whole_field(body, "seed", 1, 0, std::numeric_limits<std::int64_t>::max());
     options.max_wall_seconds = limits.max_run_seconds;
     return options;
@@ -561,14 +567,15 @@ struct Api::State {
   Reply search_run(const std::shared_ptr<Session>& session, const std::string& body_text) {
     const json body = parse_body(body_text);
     check_fields(body, {"problem", "solver", "options", "budget", "seed", "points_per_step"});
-    const RunOptions options = run_options(body);
+    const RunOptions options = run_options(body, limits.max_search_budget);
     const std::size_t per_step = whole_field(body, "points_per_step", 10, 1, 10000);
     auto problem = std::make_shared<Problem>(build_problem(string_field(body, "problem")));
     if (problem->dimension() != 2)
       refuse("problem '" + problem->id + "' has " + std::to_string(problem->dimension()) +
              " variables; the search view shows problems of 2");
-    std::shared_ptr<Solver> solver = build_solver(
-        string_field(body, "solver"), options_field(body, limits.max_budget), problem->dimension());
+    std::shared_ptr<Solver> solver =
+        build_solver(string_field(body, "solver"), options_field(body, limits.max_search_budget),
+                     problem->dimension());
     return submit(session, [problem, solver, options, per_step] {
       const RecordedRun run = solve_recorded(*problem, *solver, options, per_step);
       json steps = json::array();
@@ -609,7 +616,7 @@ struct Api::State {
                     const std::string& body_text) {
     const json body = parse_body(body_text);
     check_fields(body, {"solver", "options", "budget", "seed", "lower", "upper"});
-    const RunOptions options = run_options(body);
+    const RunOptions options = run_options(body, limits.max_budget);
     const RobotApr20Box box = table1_box(case_number);
     const std::size_t n = box.variables.size();
     const std::vector<double> lower = numbers_field(body, "lower", n);
@@ -618,58 +625,58 @@ struct Api::State {
     auto problem = std::make_shared<Problem>(build_problem(id));
     const ParameterMap given = options_field(body, limits.max_budget);
     std::shared_ptr<Solver> solver = build_solver(string_field(body, "solver"), given, n);
-    return submit(session, [this, session, case_number, problem, solver, options, given, lower,
-                            upper] {
-      const RecordedRun run = solve_recorded(*problem, *solver, options, 1000);
-      // The round's best distinct designs, for the intervals' display.
-      std::vector<Design> designs;
-      for (const auto& step : run.steps)
-        for (std::size_t i = 0; i < step.f.size(); ++i)
-          if (std::isfinite(step.f[i])) designs.push_back({step.x[i], step.f[i], 0});
-      std::stable_sort(designs.begin(), designs.end(),
-                       [](const Design& a, const Design& b) { return a.fav < b.fav; });
-      std::vector<Design> best;
-      merge_best(best, std::move(designs));
-      json field = nullptr;
-      if (!run.result.best_x.empty()) {
-        const RobotApr20Model model(robot_apr20_config_of(problem->id));
-        json x = json::array(), y = json::array(), fx = json::array(), fy = json::array();
-        for (const auto& point : model.force_field(run.result.best_x)) {
-          x.push_back(point.x_m);
-          y.push_back(point.y_m);
-          fx.push_back(number_or_null(point.fx_n));
-          fy.push_back(number_or_null(point.fy_n));
-        }
-        field = {{"x_m", x}, {"y_m", y}, {"fx_n", fx}, {"fy_n", fy}};
-      }
-      std::lock_guard lock(mutex);
-      RobotCase& state = robot_case(*session, case_number);
-      const std::size_t number = state.rounds.size() + 1;
-      for (auto& design : best)
-        design.round = number;
-      json round = {{"round", number},
-                    {"problem", problem->id},
-                    {"solver", solver->id()},
-                    {"options_given", given},
-                    {"options", solver->options()},
-                    {"budget", options.budget},
-                    {"seed", options.seed},
-                    {"lower", lower},
-                    {"upper", upper},
-                    {"evaluations", run.result.evaluations},
-                    {"fav", number_or_null(run.result.best_f)},
-                    {"best_x", run.result.best_x},
-                    {"termination", std::string(to_string(run.result.termination))},
-                    {"message", run.result.message},
-                    {"wall_seconds", run.result.wall_seconds},
-                    {"best_designs", designs_json(best)},
-                    {"force_field", field}};
-      state.rounds.push_back(round);
-      state.lower = lower;
-      state.upper = upper;
-      merge_best(state.best, std::move(best));
-      return round;
-    });
+    return submit(
+        session, [this, session, case_number, problem, solver, options, given, lower, upper] {
+          const RecordedRun run = solve_recorded(*problem, *solver, options, 1000);
+          // The round's best distinct designs, for the intervals' display.
+          std::vector<Design> designs;
+          for (const auto& step : run.steps)
+            for (std::size_t i = 0; i < step.f.size(); ++i)
+              if (std::isfinite(step.f[i])) designs.push_back({step.x[i], step.f[i], 0});
+          std::stable_sort(designs.begin(), designs.end(),
+                           [](const Design& a, const Design& b) { return a.fav < b.fav; });
+          std::vector<Design> best;
+          merge_best(best, std::move(designs));
+          json field = nullptr;
+          if (!run.result.best_x.empty()) {
+            const RobotApr20Model model(robot_apr20_config_of(problem->id));
+            json x = json::array(), y = json::array(), fx = json::array(), fy = json::array();
+            for (const auto& point : model.force_field(run.result.best_x)) {
+              x.push_back(point.x_m);
+              y.push_back(point.y_m);
+              fx.push_back(number_or_null(point.fx_n));
+              fy.push_back(number_or_null(point.fy_n));
+            }
+            field = {{"x_m", x}, {"y_m", y}, {"fx_n", fx}, {"fy_n", fy}};
+          }
+          std::lock_guard lock(mutex);
+          RobotCase& state = robot_case(*session, case_number);
+          const std::size_t number = state.rounds.size() + 1;
+          for (auto& design : best)
+            design.round = number;
+          json round = {{"round", number},
+                        {"problem", problem->id},
+                        {"solver", solver->id()},
+                        {"options_given", given},
+                        {"options", solver->options()},
+                        {"budget", options.budget},
+                        {"seed", options.seed},
+                        {"lower", lower},
+                        {"upper", upper},
+                        {"evaluations", run.result.evaluations},
+                        {"fav", number_or_null(run.result.best_f)},
+                        {"best_x", run.result.best_x},
+                        {"termination", std::string(to_string(run.result.termination))},
+                        {"message", run.result.message},
+                        {"wall_seconds", run.result.wall_seconds},
+                        {"best_designs", designs_json(best)},
+                        {"force_field", field}};
+          state.rounds.push_back(round);
+          state.lower = lower;
+          state.upper = upper;
+          merge_best(state.best, std::move(best));
+          return round;
+        });
   }
 
   Reply robot_state(const std::shared_ptr<Session>& session, int case_number) {
@@ -723,6 +730,7 @@ Reply Api::handle(const std::string& method, const std::string& path,
     if (get && is({"solvers"})) return json_reply(state_->solvers);
     if (get && is({"limits"}))
       return json_reply({{"max_budget", state_->limits.max_budget},
+                         {"max_search_budget", state_->limits.max_search_budget},
                          {"max_run_seconds", state_->limits.max_run_seconds},
                          {"max_request_bytes", state_->limits.max_request_bytes},
                          {"max_landscape_resolution", state_->limits.max_landscape_resolution}});
@@ -744,8 +752,8 @@ Reply Api::handle(const std::string& method, const std::string& path,
           return state_->robot_export(session, case_number, false);
       }
     }
-    return error_reply(404, "no API route " + method + " " + path +
-                                "; the routes are listed in studio/README.md");
+    return error_reply(
+        404, "no API route " + method + " " + path + "; the routes are listed in studio/README.md");
   } catch (const Refusal& refusal) {
     return error_reply(refusal.status, refusal.what());
   } catch (const std::exception& error) {

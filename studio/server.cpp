@@ -1,6 +1,7 @@
 #include <gfo/studio/server.hpp>
 
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <chrono>
 #include <fstream>
@@ -43,9 +44,12 @@ namespace {
 
 const std::map<std::string, std::string>& content_types() {
   static const std::map<std::string, std::string> types = {
-      {".html", "text/html; charset=utf-8"}, {".js", "text/javascript; charset=utf-8"},
-      {".css", "text/css; charset=utf-8"},   {".png", "image/png"},
-      {".svg", "image/svg+xml"},             {".txt", "text/plain; charset=utf-8"},
+      {".html", "text/html; charset=utf-8"},
+      {".js", "text/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".png", "image/png"},
+      {".svg", "image/svg+xml"},
+      {".txt", "text/plain; charset=utf-8"},
       {".md", "text/plain; charset=utf-8"}};
   return types;
 }
@@ -55,8 +59,7 @@ void send(httplib::Response& response, const Reply& reply) {
   response.set_content(reply.body, reply.content_type.c_str());
   response.set_header("Cache-Control", "no-store");
   if (!reply.filename.empty())
-    response.set_header("Content-Disposition",
-                        "attachment; filename=\"" + reply.filename + "\"");
+    response.set_header("Content-Disposition", "attachment; filename=\"" + reply.filename + "\"");
 }
 
 }  // namespace
@@ -79,8 +82,8 @@ struct StudioServer::Impl {
     // Only files of the web root: no '..', no hidden files, no absolute paths.
     const fs::path path = fs::path(relative).lexically_normal();
     const bool safe = !path.empty() && path.is_relative() &&
-                      relative.find("..") == std::string::npos && relative.find('\\') == relative.npos &&
-                      path.filename().string()[0] != '.';
+                      relative.find("..") == std::string::npos &&
+                      relative.find('\\') == relative.npos && path.filename().string()[0] != '.';
     const auto type = content_types().find(path.extension().string());
     const fs::path file = web_root / path;
     if (!safe || type == content_types().end() || !fs::is_regular_file(file)) {
@@ -99,6 +102,12 @@ struct StudioServer::Impl {
     if (!fs::is_regular_file(web_root / "index.html"))
       throw std::runtime_error("web root '" + web_root.string() + "' has no index.html");
     api = std::make_unique<Api>(options.limits);
+    // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second studio on the
+    // same port would bind and share the requests instead of being refused.
+    http.set_socket_options([](socket_t socket) {
+      int yes = 1;
+      setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
+    });
     http.set_payload_max_length(options.limits.max_request_bytes);
     http.set_read_timeout(10, 0);
     http.set_write_timeout(10, 0);
@@ -156,10 +165,16 @@ StudioServer::~StudioServer() {
   if (impl_->thread.joinable()) impl_->thread.join();
 }
 
-int StudioServer::port() const { return impl_->port; }
-const std::string& StudioServer::url() const { return impl_->url; }
+int StudioServer::port() const {
+  return impl_->port;
+}
+const std::string& StudioServer::url() const {
+  return impl_->url;
+}
 
-void StudioServer::run() { impl_->http.listen_after_bind(); }
+void StudioServer::run() {
+  impl_->http.listen_after_bind();
+}
 
 void StudioServer::start() {
   impl_->thread = std::thread([this] { impl_->http.listen_after_bind(); });
@@ -168,6 +183,8 @@ void StudioServer::start() {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
-void StudioServer::stop() { impl_->http.stop(); }
+void StudioServer::stop() {
+  impl_->http.stop();
+}
 
 }  // namespace gfo::studio

@@ -150,8 +150,8 @@ function drawPanel(side) {
   if (!land) return;
   const k = studio.search.step;
   const layout = {
-    margin: { l: 45, r: 10, t: 30, b: 40 }, showlegend: true,
-    legend: { orientation: "h", y: -0.12 }, uirevision: land.problem,
+    margin: { l: 45, r: 10, t: 30, b: 75 }, showlegend: true,
+    legend: { orientation: "h", x: 0, y: -0.28 }, uirevision: land.problem,
     title: { text: run ? `${run.result.solver} on ${land.problem}` : land.problem, font: { size: 13 } },
     xaxis: { range: [land.lower[0], land.upper[0]], title: "x1" },
     yaxis: { range: [land.lower[1], land.upper[1]], title: "x2" },

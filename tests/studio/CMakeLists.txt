@@ -1,11 +1,12 @@
 # The studio: its recording and JSON API (GoogleTest, a server on an ephemeral port), and its
 # page in Debian's chromium driven by puppeteer-core (installed by npm from the committed
 # browser/package-lock.json into the build tree).
-gfo_test(test_studio api_test.cpp recording_test.cpp)
+gfo_test(test_studio api_test.cpp command_test.cpp recording_test.cpp)
 target_link_libraries(test_studio PRIVATE gfobench::studio gfobench::campaign
   PkgConfig::GFO_HTTPLIB nlohmann_json::nlohmann_json)
 target_compile_definitions(test_studio PRIVATE
-  GFO_STUDIO_WEB_ROOT="${PROJECT_SOURCE_DIR}/studio/web")
+  GFO_STUDIO_WEB_ROOT="${PROJECT_SOURCE_DIR}/studio/web" GFOBENCH_BINARY="$<TARGET_FILE:gfobench>")
+add_dependencies(test_studio gfobench)
 
 find_program(GFO_NODE node)
 find_program(GFO_NPM npm)

@@ -30,6 +30,7 @@ class StudioApi : public ::testing::Test {
     o.port = 0;
     o.web_root = GFO_STUDIO_WEB_ROOT;
     o.limits.max_budget = 5000;
+    o.limits.max_search_budget = 5000;
     o.limits.max_request_bytes = 4096;
     o.limits.max_sessions = 40;
     return o;
@@ -133,8 +134,9 @@ TEST_F(StudioApi, RefusesAnUnknownProblemOrSolver) {
       post("/api/sessions/" + s + "/runs", R"({"problem": "branin", "solver": "gaa"})");
   EXPECT_EQ(solver.status, 400);
   EXPECT_TRUE(mentions(solver.body, "gaa")) << solver.body;
-  const Answer option = post("/api/sessions/" + s + "/runs",
-                             R"({"problem": "branin", "solver": "ga", "options": {"population": 1}})");
+  const Answer option =
+      post("/api/sessions/" + s + "/runs",
+           R"({"problem": "branin", "solver": "ga", "options": {"population": 1}})");
   EXPECT_EQ(option.status, 400);
   EXPECT_TRUE(mentions(option.body, "population")) << option.body;
   const Answer landscape = get("/api/landscape?problem=sphere-10");
@@ -187,14 +189,17 @@ TEST_F(StudioApi, KeepsSessionsApart) {
 // Eight clients at once, each its own session and the same run: every answer is gfo::solve's
 // run of it, point for point.
 TEST_F(StudioApi, AnswersConcurrentRequestsWithTheSameRun) {
-  const json request = {{"problem", "six-hump-camel"}, {"solver", "ga"}, {"budget", 600},
-                        {"seed", 11}, {"options", {{"population", 30}}}};
+  const json request = {{"problem", "six-hump-camel"},
+                        {"solver", "ga"},
+                        {"budget", 600},
+                        {"seed", 11},
+                        {"options", {{"population", 30}}}};
   RunOptions options;
   options.budget = 600;
   options.seed = 11;
   options.record_points = 600;
-  const RunResult direct = solve(make_problem("six-hump-camel"),
-                                 *make_solver("ga", {{"population", "30"}}), options);
+  const RunResult direct =
+      solve(make_problem("six-hump-camel"), *make_solver("ga", {{"population", "30"}}), options);
   std::vector<json> answers(8);
   std::vector<std::thread> threads;
   for (auto& answer : answers)
@@ -219,11 +224,15 @@ TEST_F(StudioApi, RunsRobotRoundsInNarrowedIntervals) {
   const std::string s = session();
   const RobotApr20Box box = robot_apr20_table1_box(true);
   std::vector<double> lower = box.lower, upper = box.upper;
-  upper[0] = 2e6;    // k1
-  lower[4] = -0.1;   // phi10
+  upper[0] = 2e6;   // k1
+  lower[4] = -0.1;  // phi10
   const json round = run(s, "robot/1/rounds",
-                         {{"solver", "mc-reduce"}, {"budget", 2000}, {"seed", 4},
-                          {"lower", lower}, {"upper", upper}, {"options", {{"stage_size", 200}}}});
+                         {{"solver", "mc-reduce"},
+                          {"budget", 2000},
+                          {"seed", 4},
+                          {"lower", lower},
+                          {"upper", upper},
+                          {"options", {{"stage_size", 200}}}});
   ASSERT_EQ(round.at("status"), "done") << round.dump();
   const json& r = round.at("result");
   EXPECT_EQ(r.at("problem"), "robot-apr20-case1:k1_max=2e+06,phi10_min=-0.1");
@@ -240,8 +249,9 @@ TEST_F(StudioApi, RunsRobotRoundsInNarrowedIntervals) {
   EXPECT_NEAR(sum / static_cast<double>(field.at("fx_n").size()), r.at("fav").get<double>(),
               1e-9 * r.at("fav").get<double>());
 
-  const Answer refused = post("/api/sessions/" + s + "/robot/1/rounds",
-                              json{{"solver", "ga"}, {"lower", lower}, {"upper", box.lower}}.dump());
+  const Answer refused =
+      post("/api/sessions/" + s + "/robot/1/rounds",
+           json{{"solver", "ga"}, {"lower", lower}, {"upper", box.lower}}.dump());
   EXPECT_EQ(refused.status, 400);
   EXPECT_TRUE(mentions(refused.body, "_min")) << refused.body;
 

@@ -110,17 +110,21 @@ try {
   await page.waitForFunction(
     () => window.studio.search.timer === null && window.studio.search.step === window.studio.search.steps - 1,
     { timeout: 60000 });
+  // Both panels step together; a panel with fewer steps than the other stays on its last.
   const last = expected.steps.length - 1;
+  const pageLast = await page.evaluate(() => window.studio.search.steps - 1);
   let shown = await drawn();
-  check(shown.step === last, `play ends on the last generation (${shown.step + 1} of ${last + 1})`);
-  // Every generation, from the last back to the first.
+  check(shown.step === pageLast && pageLast >= last,
+    `play ends on the last step (${shown.step + 1} of ${pageLast + 1}; the ga has ${last + 1} generations)`);
+  // Every step, from the last back to the first.
   let allMatch = true;
-  for (let k = last; k >= 0; --k) {
+  for (let k = pageLast; k >= 0; --k) {
     shown = await drawn();
-    const before = expected.steps.slice(0, k).flatMap((s) => s.x);
-    const ok = shown.step === k && samePoints(shown.now.x, shown.now.y, expected.steps[k].x) &&
+    const g = Math.min(k, last);
+    const before = expected.steps.slice(0, g).flatMap((s) => s.x);
+    const ok = shown.step === k && samePoints(shown.now.x, shown.now.y, expected.steps[g].x) &&
       samePoints(shown.earlier.x, shown.earlier.y, before);
-    if (!ok) console.log(`  generation ${k + 1}: drawn ${shown.now.x.length} points, the API has ${expected.steps[k].x.length}`);
+    if (!ok) console.log(`  step ${k + 1}: drawn ${shown.now.x.length} points, the API's generation ${g + 1} has ${expected.steps[g].x.length}`);
     allMatch = allMatch && ok;
     if (k > 0) await page.click("#step-back");
   }
@@ -136,13 +140,13 @@ try {
   // ---- Part 2: two robot rounds with narrowed intervals.
   await page.select("#robot-case", "1");
   await page.select("#robot-solver", "ga");
-  await setValue("#robot-budget", 3000);
+  await setValue("#robot-budget", 20000);
   await setValue("#robot-seed", 1);
   await setValue("#intervals tr[data-variable=k1] .interval-max", 2000000);
   await page.click("#robot-run");
   await page.waitForFunction(() => document.querySelectorAll("#rounds tbody tr").length === 1, { timeout: 120000 });
-  // Second round: l01 narrowed around the best design, another seed.
-  await page.click("#intervals tr[data-variable=l01] button");
+  // Second round: every interval halved around the best design, another seed.
+  for (const button of await page.$$("#intervals tbody button")) await button.click();
   await setValue("#robot-seed", 2);
   await page.click("#robot-run");
   await page.waitForFunction(() => document.querySelectorAll("#rounds tbody tr").length === 2, { timeout: 120000 });
@@ -150,8 +154,10 @@ try {
   check(state.rounds.length === 2, "the API has the page's two rounds");
   check(state.rounds[0].upper[0] === 2000000 && state.rounds[0].problem.includes("k1_max=2e+06"),
     `round 1 ran in the narrowed box (${state.rounds[0].problem})`);
-  check(state.rounds[1].upper[1] - state.rounds[1].lower[1] < 0.4 - 0.15,
-    `round 2 ran with l01 narrowed to [${state.rounds[1].lower[1]}, ${state.rounds[1].upper[1]}]`);
+  check(state.rounds[1].upper[1] - state.rounds[1].lower[1] <= (0.4 - 0.15) / 2 &&
+    state.rounds[1].upper[0] - state.rounds[1].lower[0] <= 1000000,
+    `round 2 ran with l01 narrowed to [${state.rounds[1].lower[1]}, ${state.rounds[1].upper[1]}], ` +
+    `k1 to [${state.rounds[1].lower[0]}, ${state.rounds[1].upper[0]}]`);
   const rows = await page.$$eval("#rounds tbody tr", (trs) => trs.map((tr) => ({
     fav: Number(tr.querySelector(".fav").textContent), exact: Number(tr.dataset.fav),
     problem: tr.querySelector(".problem").textContent })));

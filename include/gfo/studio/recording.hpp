@@ -17,8 +17,8 @@
 namespace gfo::studio {
 
 struct RecordedStep {
-  bool batch = false;                 // one batch call (true) or a group of single calls
-  std::size_t first_evaluation = 0;   // 1-based number of the step's first evaluation
+  bool batch = false;                  // one batch call (true) or a group of single calls
+  std::size_t first_evaluation = 0;    // 1-based number of the step's first evaluation
   std::vector<std::vector<double>> x;  // the points, in the order evaluated
   std::vector<double> f;               // their objective values as the problem returned them
 };

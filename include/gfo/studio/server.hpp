@@ -25,20 +25,21 @@
 namespace gfo::studio {
 
 struct StudioLimits {
-  std::uint64_t max_budget = 20000;       // evaluations per run or round
-  double max_run_seconds = 20.0;          // wall time per run or round
-  std::size_t max_request_bytes = 65536;  // body of one request
-  std::size_t max_sessions = 64;          // live sessions; the least recently used idle one goes
-  std::size_t max_queued_jobs = 16;       // jobs waiting or running, all sessions together
-  std::size_t max_jobs_per_session = 32;  // finished jobs kept per session (oldest dropped)
-  std::size_t worker_threads = 2;         // threads that run the jobs
+  std::uint64_t max_budget = 100000;        // evaluations of a robot round
+  std::uint64_t max_search_budget = 10000;  // evaluations of a watched run, every point sent
+  double max_run_seconds = 20.0;            // wall time per run or round
+  std::size_t max_request_bytes = 65536;    // body of one request
+  std::size_t max_sessions = 64;            // live sessions; the least recently used idle one goes
+  std::size_t max_queued_jobs = 16;         // jobs waiting or running, all sessions together
+  std::size_t max_jobs_per_session = 8;     // finished jobs kept per session (oldest dropped)
+  std::size_t worker_threads = 2;           // threads that run the jobs
   std::size_t max_landscape_resolution = 201;  // grid points per side of a drawn landscape
   std::size_t max_dimension = 10;              // of the problems the studio runs
 };
 
 struct StudioOptions {
   std::string host = "127.0.0.1";
-  int port = 8080;  // 0: any free port (see StudioServer::port)
+  int port = 8080;                 // 0: any free port (see StudioServer::port)
   std::filesystem::path web_root;  // empty: default_web_root()
   StudioLimits limits;
 };
@@ -57,7 +58,7 @@ class StudioServer {
   StudioServer(const StudioServer&) = delete;
   StudioServer& operator=(const StudioServer&) = delete;
 
-  int port() const;               // the port bound
+  int port() const;                // the port bound
   const std::string& url() const;  // http://host:port/
 
   // Serves until stop() is called (from another thread or a signal handler's thread).
