@@ -278,8 +278,13 @@ function drawIntervalTable(intervals) {
     narrow.addEventListener("click", () => {
       const lo = row.querySelector(".interval-min"), hi = row.querySelector(".interval-max");
       const half = (Number(hi.value) - Number(lo.value)) / 4;
-      lo.value = String(Math.max(state.table1.lower[i], best[i] - half));
-      hi.value = String(Math.min(state.table1.upper[i], best[i] + half));
+      // Ends rounded outwards to three digits of the new width, so that ids stay readable.
+      const step = half > 0 ? 10 ** (Math.floor(Math.log10(2 * half)) - 2) : 0;
+      const clean = (v) => Number(v.toPrecision(12));
+      const down = step ? clean(Math.floor((best[i] - half) / step) * step) : best[i];
+      const up = step ? clean(Math.ceil((best[i] + half) / step) * step) : best[i];
+      lo.value = String(Math.max(state.table1.lower[i], down));
+      hi.value = String(Math.min(state.table1.upper[i], up));
       markNarrowed();
     });
     cell.appendChild(narrow);

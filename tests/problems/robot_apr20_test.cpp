@@ -362,5 +362,54 @@ TEST(RobotApr20, ConfigurationOfAnIdGivesTheRegistrysObjective) {
   }
 }
 
+// GOOD's narrowed intervals as parameters: Table 1's box (printed in the paper) by default,
+// each end within it, the objective unchanged.
+TEST(RobotApr20, IntervalParametersNarrowTable1sBox) {
+  const Problem table1 = make_problem("robot-apr20-case1");
+  EXPECT_EQ(table1.lower,
+            (std::vector<double>{0, 0.15, -0.08, 0.035, -0.3491, 0, 0.1, -0.04, 0.024, 2.7925}));
+  EXPECT_EQ(table1.upper,
+            (std::vector<double>{4e6, 0.4, 0.08, 0.234, 0.3491, 6e5, 0.45, 0.04, 0.18, 3.4906}));
+  const std::string id = "robot-apr20-case1:k1_max=2e6,phi20_min=3,l01_min=0.2,l01_max=0.3";
+  const Problem narrowed = make_problem(id);
+  EXPECT_EQ(narrowed.upper[0], 2e6);
+  EXPECT_EQ(narrowed.lower[1], 0.2);
+  EXPECT_EQ(narrowed.upper[1], 0.3);
+  EXPECT_EQ(narrowed.lower[9], 3.0);
+  EXPECT_EQ(narrowed.lower[0], table1.lower[0]);
+  const std::vector<double> design = robot_apr20_table2_design(1);
+  EXPECT_EQ(narrowed.objective(design), table1.objective(design));
+  EXPECT_EQ(RobotApr20Model(robot_apr20_config_of(id)).average_force(design),
+            table1.objective(design));
+  EXPECT_EQ(make_problem("robot-apr20-case4:k1_max=1e6").dimension(), 5u);
+  EXPECT_THROW(make_problem("robot-apr20-case4:k2_max=1e5"), std::invalid_argument);  // no spring 2
+}
+
+TEST(RobotApr20, IntervalParametersOutsideTable1AreRefused) {
+  const auto message = [](const std::string& id) {
+    try {
+      make_problem(id);
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("robot-apr20-case1:k1_max=5e6").find("k1_max"), std::string::npos);
+  EXPECT_NE(message("robot-apr20-case2:l01_min=0.1").find("l01_min"), std::string::npos);
+  const std::string crossed = message("robot-apr20-case1:l01_min=0.3,l01_max=0.2");
+  EXPECT_NE(crossed.find("'l01_min' is '0.3'; expected at most l01_max = 0.2"), std::string::npos)
+      << crossed;
+}
+
+TEST(RobotApr20, ABestKnownDesignOutsideTheNarrowedBoxIsNotGiven) {
+  const Problem table1 = make_problem("robot-apr20-case1");
+  ASSERT_TRUE(table1.best_known);
+  const double k1 = table1.best_known->x[0];
+  const Problem around = make_problem("robot-apr20-case1:k1_min=" + format_real(k1 / 2));
+  ASSERT_TRUE(around.best_known);
+  EXPECT_EQ(around.best_known->value, table1.best_known->value);
+  EXPECT_FALSE(make_problem("robot-apr20-case1:k1_min=" + format_real(k1 * 2)).best_known);
+}
+
 }  // namespace
 }  // namespace gfo
