@@ -1,4 +1,5 @@
-// gfobench in one include: problems, solvers, campaigns, reports and the command line.
+// gfobench in one include: problems, solvers, campaigns, reports, the studio and the command
+// line.
 // Each part also has its own headers under gfo/<part>/ for a smaller include.
 #pragma once
 
@@ -14,3 +15,4 @@
 #include <gfo/solvers/evaluator.hpp>
 #include <gfo/solvers/registry.hpp>
 #include <gfo/solvers/solver.hpp>
+#include <gfo/studio/server.hpp>
