@@ -154,8 +154,9 @@ try {
   check(state.rounds.length === 2, "the API has the page's two rounds");
   check(state.rounds[0].upper[0] === 2000000 && state.rounds[0].problem.includes("k1_max=2e+06"),
     `round 1 ran in the narrowed box (${state.rounds[0].problem})`);
-  check(state.rounds[1].upper[1] - state.rounds[1].lower[1] <= (0.4 - 0.15) / 2 &&
-    state.rounds[1].upper[0] - state.rounds[1].lower[0] <= 1000000,
+  // "narrow" halves an interval around the best design, its ends rounded outwards.
+  check(state.rounds[1].upper[1] - state.rounds[1].lower[1] <= 0.6 * (0.4 - 0.15) &&
+    state.rounds[1].upper[0] - state.rounds[1].lower[0] <= 0.6 * 2000000,
     `round 2 ran with l01 narrowed to [${state.rounds[1].lower[1]}, ${state.rounds[1].upper[1]}], ` +
     `k1 to [${state.rounds[1].lower[0]}, ${state.rounds[1].upper[0]}]`);
   const rows = await page.$$eval("#rounds tbody tr", (trs) => trs.map((tr) => ({
