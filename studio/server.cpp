@@ -135,6 +135,10 @@ struct StudioServer::Impl {
     http.set_error_handler([this](const httplib::Request& request, httplib::Response& response) {
       if (!response.body.empty()) return;
       std::string message = "request refused with HTTP status " + std::to_string(response.status);
+      if (response.status == 400)
+        message =
+            "the request could not be read; expected HTTP/1.1 with a Content-Length header "
+            "and a JSON body (at least {}) for a POST";
       if (response.status == 413)
         message = "the request is larger than the studio takes (" +
                   std::to_string(options.limits.max_request_bytes) + " bytes at most)";
