@@ -25,7 +25,7 @@ using json = nlohmann::json;
 
 class StudioApi : public ::testing::Test {
  protected:
-  static StudioOptions options() {
+  virtual StudioOptions options() const {
     StudioOptions o;
     o.port = 0;
     o.web_root = GFO_STUDIO_WEB_ROOT;
@@ -282,6 +282,53 @@ TEST_F(StudioApi, AnswersUnknownRoutesWithJson) {
   const Answer answer = get("/api/nothing");
   EXPECT_EQ(answer.status, 404);
   EXPECT_TRUE(mentions(answer.body, "no API route")) << answer.body;
+}
+
+// Caps that refuse at once: no room for a job, two sessions, a time limit every run meets.
+class StudioApiAtItsCaps : public StudioApi {
+ protected:
+  StudioOptions options() const override {
+    StudioOptions o = StudioApi::options();
+    o.limits.max_sessions = 2;
+    o.limits.max_run_seconds = 1e-9;
+    return o;
+  }
+};
+
+TEST_F(StudioApiAtItsCaps, StopsARunAtTheTimeLimit) {
+  const json answer = run(session(), "runs",
+                          {{"problem", "branin"},
+                           {"solver", "mc"},
+                           {"budget", 5000},
+                           {"options", {{"batch_size", 10}}}});
+  ASSERT_EQ(answer.at("status"), "done") << answer.dump();
+  EXPECT_EQ(answer.at("result").at("result").at("termination"), "time_limit");
+  EXPECT_EQ(answer.at("result").at("result").at("evaluations"), 10);  // the first batch
+}
+
+TEST_F(StudioApiAtItsCaps, MakesRoomByTheLeastRecentlyUsedIdleSession) {
+  const std::string first = session(), second = session();
+  EXPECT_EQ(get("/api/sessions/" + first + "/robot/1").status, 200);  // first used last
+  const std::string third = session();
+  EXPECT_EQ(get("/api/sessions/" + second + "/robot/1").status, 404);
+  EXPECT_EQ(get("/api/sessions/" + first + "/robot/1").status, 200);
+  EXPECT_EQ(get("/api/sessions/" + third + "/robot/1").status, 200);
+}
+
+class StudioApiWithoutRoom : public StudioApi {
+ protected:
+  StudioOptions options() const override {
+    StudioOptions o = StudioApi::options();
+    o.limits.max_queued_jobs = 0;
+    return o;
+  }
+};
+
+TEST_F(StudioApiWithoutRoom, RefusesAJobWhenBusy) {
+  const Answer answer = post("/api/sessions/" + session() + "/runs",
+                             R"({"problem": "branin", "solver": "mc", "budget": 10})");
+  EXPECT_EQ(answer.status, 503);
+  EXPECT_TRUE(mentions(answer.body, "busy")) << answer.body;
 }
 
 }  // namespace
