@@ -388,7 +388,7 @@ function drawFav() {
   Plotly.react("fav-plot", traces, {
     margin: { l: 55, r: 10, t: 30, b: 40 }, legend: { orientation: "h", y: -0.25 },
     title: { text: "fav per round", font: { size: 13 } },
-    xaxis: { title: "round", dtick: 1 }, yaxis: { title: "fav [N]", type: "log" },
+    xaxis: { title: "round", dtick: 1 }, yaxis: { title: "fav [N]", type: "log", dtick: 1 },
   }, PLOT_CONFIG);
 }
 
