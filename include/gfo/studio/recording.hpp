@@ -5,7 +5,10 @@
 // batch function (Evaluator::evaluate_batch: a generation of ga or cmaes, a batch of mc or
 // mc-reduce) is one step; points evaluated one at a time (the NLopt solvers) are grouped
 // `points_per_step` at a time, in order, the last group possibly shorter. The run itself is
-// gfo::solve's, unchanged: the same seed gives the same points, values and result.
+// gfo::solve's, unchanged: the same seed gives the same points, values and result. (One
+// difference: the wrapped problem always has a batch function, so an objective that throws
+// inside a batch fails the run with the points of that batch unbooked, as for a problem whose
+// own batch function throws.)
 #pragma once
 
 #include <cstddef>
