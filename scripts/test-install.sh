@@ -58,7 +58,7 @@ fi
 if grep -nF -e "$root" -e "$build" "$prefix/$package"/*.cmake; then
   fail "the package config refers to the source or build tree (lines above)"
 fi
-if find "$prefix/include" -name build_info.hpp | grep -q .; then
+if find "$prefix/include" -name build_info.hpp | grep . >/dev/null; then
   fail "the generated build_info.hpp was installed; it is private to the campaign library"
 fi
 
@@ -81,7 +81,7 @@ cmake --build "$work/user_build" -j "$(nproc)" >"$work/build.log" || {
 }
 # The example is compiled with the consumer's flags only.
 if grep -E -- '-march=native|-Wpedantic|-ffp-contract|EIGEN_DONT' "$work/user_build/build.ninja" \
-  "$work/user_build"/CMakeFiles/*.dir/flags.make 2>/dev/null | grep -q .; then
+  "$work/user_build"/CMakeFiles/*.dir/flags.make 2>/dev/null | grep . >/dev/null; then
   fail "gfobench's own compile flags were used to compile the example"
 fi
 
@@ -139,7 +139,7 @@ for problem in my-problem my-problem:ripple=5 branin; do
   done
 done
 grep -F '"problem":"my-problem"' "$results" | grep -F '"solver":"my-solver-fine"' |
-  grep -qF '"solver_id":"my-solver"' || fail "results.json: label my-solver-fine is not my-solver"
+  grep -F '"solver_id":"my-solver"' >/dev/null || fail "results.json: label my-solver-fine is not my-solver"
 expect "run" '^my-solver-fine +3 +0 ' "$work/run.txt"
 
 step "direct_api"
