@@ -11,6 +11,7 @@
 
 #include <gfo/common/files.hpp>
 #include <gfo/common/suggest.hpp>
+#include <gfo/problems/bbob.hpp>
 #include <gfo/problems/registry.hpp>
 #include <gfo/solvers/registry.hpp>
 
@@ -18,9 +19,24 @@ namespace gfo::campaign {
 
 namespace {
 
-const std::vector<std::string> kKeys = {
-    "name",    "budget",  "repetitions",      "seeds",        "seed", "problems",
-    "solvers", "targets", "max_wall_seconds", "record_points"};
+const std::vector<std::string> kKeys = {"name",
+                                        "budget",
+                                        "repetitions",
+                                        "seeds",
+                                        "seed",
+                                        "problems",
+                                        "solvers",
+                                        "targets",
+                                        "max_wall_seconds",
+                                        "record_points",
+                                        "budget_per_dimension",
+                                        "suite",
+                                        "relative_targets"};
+const std::vector<std::string> kSuiteKeys = {"name", "functions", "dimensions", "instances"};
+
+// COCO's defaults for its bbob suite: every function, its six dimensions, instances 1-15.
+const std::vector<std::int64_t> kBbobDimensions = {2, 3, 5, 10, 20, 40};
+constexpr std::int64_t kBbobDefaultInstances = 15;
 
 std::string type_name(const toml::node& node) {
   std::ostringstream out;
@@ -170,6 +186,66 @@ SolverEntry read_solver(const Reader& reader, const toml::node& node) {
   return entry;
 }
 
+// A list of distinct whole numbers in [min, max], sorted; `fallback` when the key is absent.
+std::vector<std::int64_t> whole_list(const Reader& reader, const toml::table& table,
+                                     const std::string& key, const WholeSetting& setting,
+                                     std::vector<std::int64_t> fallback) {
+  const toml::node* node = table.get(key);
+  if (node == nullptr) return fallback;
+  const std::string expected =
+      std::string("a non-empty list of distinct whole numbers, each ") + setting.expected;
+  std::vector<std::int64_t> values;
+  for (const auto& element : reader.nonempty_array(*node, key, expected)) {
+    const auto value = element.value_exact<std::int64_t>();
+    if (!value) reader.wrong_type(element, key, setting.expected);
+    if (!allowed(setting, *value))
+      reader.fail(element, "'" + key + "' lists " + std::to_string(*value) + "; expected " +
+                               setting.expected);
+    if (std::find(values.begin(), values.end(), *value) != values.end())
+      reader.fail(element, "'" + key + "' lists " + std::to_string(*value) +
+                               " twice; expected distinct values");
+    values.push_back(*value);
+  }
+  std::sort(values.begin(), values.end());
+  return values;
+}
+
+SuiteSpec read_suite(const Reader& reader, const toml::node& node) {
+  const toml::table* table = node.as_table();
+  if (table == nullptr) reader.wrong_type(node, "suite", "a table [suite] with name = \"bbob\"");
+  for (const auto& [key, value] : *table)
+    if (std::find(kSuiteKeys.begin(), kSuiteKeys.end(), key.str()) == kSuiteKeys.end())
+      reader.fail(key.source(), "unknown key 'suite." + std::string(key.str()) +
+                                    "'; closest keys: " +
+                                    join_alternatives(closest_matches(key.str(), kSuiteKeys)));
+  SuiteSpec suite;
+  const toml::node* name = table->get("name");
+  if (name == nullptr)
+    reader.fail(node, "the [suite] table has no 'name'; expected name = \"bbob\"");
+  suite.name = reader.name(*name, "suite.name");
+  if (suite.name != "bbob")
+    reader.fail(*name, "'suite.name' is \"" + suite.name +
+                           "\"; expected \"bbob\" (COCO's noiseless suite, the one suite known)");
+  static const WholeSetting kFunction{"functions", 1, kBbobFunctions,
+                                      "a BBOB function number from 1 to 24"};
+  static const WholeSetting kDimension{"dimensions", 2, static_cast<std::int64_t>(kMaxDimension),
+                                       "a dimension from 2 to 100000"};
+  static const WholeSetting kInstance{"instances", 1, kBbobMaxInstance,
+                                      "an instance number from 1 to 100000"};
+  std::vector<std::int64_t> all_functions, default_instances;
+  for (int f = 1; f <= kBbobFunctions; ++f)
+    all_functions.push_back(f);
+  for (std::int64_t k = 1; k <= kBbobDefaultInstances; ++k)
+    default_instances.push_back(k);
+  for (const auto f : whole_list(reader, *table, "functions", kFunction, all_functions))
+    suite.functions.push_back(static_cast<int>(f));
+  for (const auto d : whole_list(reader, *table, "dimensions", kDimension, kBbobDimensions))
+    suite.dimensions.push_back(static_cast<std::size_t>(d));
+  for (const auto k : whole_list(reader, *table, "instances", kInstance, default_instances))
+    suite.instances.push_back(static_cast<std::uint64_t>(k));
+  return suite;
+}
+
 }  // namespace
 
 bool allowed(const WholeSetting& setting, std::int64_t value) {
@@ -247,10 +323,19 @@ CampaignSpec parse_campaign(std::string_view toml_text, const std::string& sourc
   }
 
   const toml::node* budget = root.get("budget");
-  if (budget == nullptr)
+  const toml::node* per_dimension = root.get("budget_per_dimension");
+  if (budget != nullptr && per_dimension != nullptr)
+    reader.fail(*per_dimension,
+                "both 'budget' and 'budget_per_dimension' are given; expected one of them");
+  if (budget == nullptr && per_dimension == nullptr)
     reader.fail(toml::source_region{{1, 1}, {1, 1}, {}},
-                "no 'budget'; expected budget = N (evaluations per trial)");
-  spec.budget = static_cast<std::uint64_t>(reader.integer(*budget, "budget", kBudgetSetting));
+                "no 'budget'; expected budget = N (evaluations per trial) or "
+                "budget_per_dimension = N (N times the problem's dimension)");
+  if (budget != nullptr)
+    spec.budget = static_cast<std::uint64_t>(reader.integer(*budget, "budget", kBudgetSetting));
+  else
+    spec.budget_per_dimension = static_cast<std::uint64_t>(
+        reader.integer(*per_dimension, "budget_per_dimension", kBudgetPerDimensionSetting));
 
   const toml::node* seeds = root.get("seeds");
   const toml::node* repetitions = root.get("repetitions");
@@ -279,16 +364,45 @@ CampaignSpec parse_campaign(std::string_view toml_text, const std::string& sourc
     spec.seed = static_cast<std::uint64_t>(reader.integer(*seed, "seed", kSeedSetting));
 
   const toml::node* problems = root.get("problems");
-  if (problems == nullptr)
+  const toml::node* suite = root.get("suite");
+  if (problems != nullptr && suite != nullptr)
+    reader.fail(*problems,
+                "both 'problems' and a [suite] are given; expected one of them (a suite names "
+                "its problems)");
+  if (problems == nullptr && suite == nullptr)
     reader.fail(toml::source_region{{1, 1}, {1, 1}, {}},
-                "no 'problems'; expected problems = [\"robot-apr20-case1\", ...]");
+                "no 'problems'; expected problems = [\"robot-apr20-case1\", ...] or a [suite] "
+                "table");
   std::map<std::string, std::string> given_to_id;  // ids as written -> as make_problem names them
+  std::map<std::string, std::optional<double>> best_known;  // per problem id
+  std::size_t largest_dimension = 0;
+  if (suite != nullptr) {
+    spec.suite = read_suite(reader, *suite);
+    const std::uint64_t count = static_cast<std::uint64_t>(spec.suite->functions.size()) *
+                                spec.suite->dimensions.size() * spec.suite->instances.size();
+    if (count > kMaxTrials)
+      reader.fail(*suite, "the [suite] names " + std::to_string(count) +
+                              " problems; expected at most " + std::to_string(kMaxTrials));
+    spec.problems = spec.suite->problem_ids();
+    for (const auto& id : spec.problems) {
+      given_to_id[id] = id;
+      const Problem problem = make_problem(id);
+      best_known[id] = problem.best_known->value;
+      largest_dimension = std::max(largest_dimension, problem.dimension());
+    }
+  }
   for (const auto& element :
-       reader.nonempty_array(*problems, "problems", "a non-empty list of problem ids")) {
+       problems == nullptr
+           ? toml::array{}
+           : reader.nonempty_array(*problems, "problems", "a non-empty list of problem ids")) {
     const std::string given = reader.name(element, "problems");
     std::string id;
     try {
-      id = make_problem(given).id;
+      const Problem problem = make_problem(given);
+      id = problem.id;
+      best_known[id] =
+          problem.best_known ? std::optional<double>(problem.best_known->value) : std::nullopt;
+      largest_dimension = std::max(largest_dimension, problem.dimension());
     } catch (const std::invalid_argument& error) {
       reader.fail(element, error.what());
     }
@@ -297,6 +411,17 @@ CampaignSpec parse_campaign(std::string_view toml_text, const std::string& sourc
     spec.problems.push_back(id);
     given_to_id[given] = id;
     given_to_id[id] = id;
+  }
+
+  if (spec.budget_per_dimension) {
+    // The largest trial's budget stands for the campaign's (plots run up to it).
+    if (*spec.budget_per_dimension > static_cast<std::uint64_t>(INT64_MAX) / largest_dimension)
+      reader.fail(*per_dimension, "'budget_per_dimension' is " +
+                                      std::to_string(*spec.budget_per_dimension) + "; times the " +
+                                      "largest dimension, " + std::to_string(largest_dimension) +
+                                      ", that is above 9223372036854775807 evaluations; expected "
+                                      "a smaller number");
+    spec.budget = *spec.budget_per_dimension * largest_dimension;
   }
 
   const toml::node* solvers = root.get("solvers");
@@ -314,7 +439,44 @@ CampaignSpec parse_campaign(std::string_view toml_text, const std::string& sourc
     spec.solvers.push_back(std::move(entry));
   }
 
-  if (const toml::node* targets = root.get("targets")) {
+  const toml::node* relative = root.get("relative_targets");
+  if (const toml::node* targets = root.get("targets"); targets != nullptr && relative != nullptr)
+    reader.fail(*relative, "both 'targets' and 'relative_targets' are given; expected one of them");
+  if (const toml::node* targets = root.get("targets"); targets != nullptr && targets->is_string()) {
+    const std::string named = reader.string(*targets, "targets");
+    if (named != "bbob")
+      reader.fail(*targets, "'targets' is \"" + Reader::printable(named) +
+                                "\"; expected \"bbob\" (COCO's 51 targets f_opt + 10^k, k = 2 "
+                                "... -8), a list of numbers or a table of them per problem");
+    spec.target_precisions = coco_target_precisions();
+  }
+  if (relative != nullptr) {
+    const auto& array = reader.nonempty_array(
+        *relative, "relative_targets", "a non-empty list of numbers > 0 (distances above f_opt)");
+    for (const auto& element : array) {
+      const double value = reader.number(element, "relative_targets", "a number > 0");
+      if (!(value > 0.0))
+        reader.fail(element, "'relative_targets' lists " + Reader::describe(element) +
+                                 "; expected a number > 0 (a distance above f_opt)");
+      spec.target_precisions.push_back(value);
+    }
+    std::sort(spec.target_precisions.begin(), spec.target_precisions.end(), std::greater<>());
+    spec.target_precisions.erase(
+        std::unique(spec.target_precisions.begin(), spec.target_precisions.end()),
+        spec.target_precisions.end());
+  }
+  if (!spec.target_precisions.empty()) {
+    const toml::node& where = relative != nullptr ? *relative : *root.get("targets");
+    for (const auto& problem : spec.problems) {
+      const auto& known = best_known.at(problem);
+      if (!known)
+        reader.fail(where, "relative targets need every problem's f_opt, and '" + problem +
+                               "' has no best known value; expected absolute targets for it");
+      auto& values = spec.targets[problem];
+      for (const double precision : spec.target_precisions)
+        values.push_back(*known + precision);
+    }
+  } else if (const toml::node* targets = root.get("targets")) {
     if (const toml::table* table = targets->as_table()) {
       for (const auto& [key, value] : *table) {
         const std::string given(key.str());
@@ -430,7 +592,11 @@ std::string toml_list(const std::vector<double>& values) {
 std::string to_toml(const CampaignSpec& spec) {
   std::string text = "# gfobench campaign (" + spec.file + ")\n";
   text += "name = " + toml_string(spec.name) + "\n";
-  text += "budget = " + std::to_string(spec.budget) + "  # evaluations per trial\n";
+  if (spec.budget_per_dimension)
+    text += "budget_per_dimension = " + std::to_string(*spec.budget_per_dimension) +
+            "  # evaluations per trial: this times the problem's dimension\n";
+  else
+    text += "budget = " + std::to_string(spec.budget) + "  # evaluations per trial\n";
   bool consecutive = true;
   for (std::size_t r = 0; r < spec.repetitions.size(); ++r)
     consecutive = consecutive && spec.repetitions[r] == r + 1;
@@ -447,10 +613,13 @@ std::string to_toml(const CampaignSpec& spec) {
     text += "max_wall_seconds = " + format_real(*spec.max_wall_seconds) + "\n";
   if (spec.record_points != 0)
     text += "record_points = " + std::to_string(spec.record_points) + "\n";
-  text += "problems = [\n";
-  for (const auto& problem : spec.problems)
-    text += "  " + toml_string(problem) + ",\n";
-  text += "]\nsolvers = [\n";
+  if (!spec.suite) {
+    text += "problems = [\n";
+    for (const auto& problem : spec.problems)
+      text += "  " + toml_string(problem) + ",\n";
+    text += "]\n";
+  }
+  text += "solvers = [\n";
   for (const auto& solver : spec.solvers) {
     if (solver.label == solver.id && solver.options.empty()) {
       text += "  " + toml_string(solver.id) + ",\n";
@@ -463,7 +632,25 @@ std::string to_toml(const CampaignSpec& spec) {
     text += " },\n";
   }
   text += "]\n";
-  if (!spec.targets.empty()) {
+  if (spec.target_precisions == coco_target_precisions()) {
+    text += "targets = \"bbob\"  # COCO's 51 targets f_opt + 10^k, k = 2, 1.8, ..., -8\n";
+  } else if (!spec.target_precisions.empty()) {
+    text += "relative_targets = " + toml_list(spec.target_precisions) +
+            "  # distances above each problem's f_opt\n";
+  }
+  if (spec.suite) {
+    const auto list = [](const auto& values) {
+      std::string items;
+      for (const auto& value : values)
+        items += (items.empty() ? "" : ", ") + std::to_string(value);
+      return "[" + items + "]";
+    };
+    text += "\n[suite]\nname = " + toml_string(spec.suite->name) + "\n";
+    text += "functions = " + list(spec.suite->functions) + "\n";
+    text += "dimensions = " + list(spec.suite->dimensions) + "\n";
+    text += "instances = " + list(spec.suite->instances) + "\n";
+  }
+  if (!spec.targets.empty() && spec.target_precisions.empty()) {
     text += "\n[targets]  # per problem: f values, a trial reaches one when its best f <= it\n";
     for (const auto& problem : spec.problems) {
       const auto found = spec.targets.find(problem);

@@ -6,6 +6,44 @@
 
 namespace gfo::campaign {
 
+std::vector<std::string> SuiteSpec::problem_ids() const {
+  std::vector<std::string> ids;
+  ids.reserve(dimensions.size() * functions.size() * instances.size());
+  for (const std::size_t dimension : dimensions)
+    for (const int function : functions)
+      for (const std::uint64_t instance : instances)
+        ids.push_back("bbob-f" + std::to_string(function) + "-" + std::to_string(dimension) +
+                      ":instance=" + std::to_string(instance));
+  return ids;
+}
+
+const std::vector<double>& coco_target_precisions() {
+  // Decimal literals, each the double nearest to 10^k: no pow, whose last bit may depend on
+  // the CPU's code path.
+  static const std::vector<double> precisions = {
+      1.0000000000000000e2,  6.3095734448019325e1,  3.9810717055349725e1,  2.5118864315095801e1,
+      1.5848931924611135e1,  1.0000000000000000e1,  6.3095734448019325e0,  3.9810717055349725e0,
+      2.5118864315095801e0,  1.5848931924611135e0,  1.0000000000000000e0,  6.3095734448019325e-1,
+      3.9810717055349725e-1, 2.5118864315095801e-1, 1.5848931924611135e-1, 1.0000000000000000e-1,
+      6.3095734448019325e-2, 3.9810717055349725e-2, 2.5118864315095801e-2, 1.5848931924611135e-2,
+      1.0000000000000000e-2, 6.3095734448019325e-3, 3.9810717055349725e-3, 2.5118864315095801e-3,
+      1.5848931924611135e-3, 1.0000000000000000e-3, 6.3095734448019325e-4, 3.9810717055349725e-4,
+      2.5118864315095801e-4, 1.5848931924611135e-4, 1.0000000000000000e-4, 6.3095734448019325e-5,
+      3.9810717055349725e-5, 2.5118864315095801e-5, 1.5848931924611135e-5, 1.0000000000000000e-5,
+      6.3095734448019325e-6, 3.9810717055349725e-6, 2.5118864315095801e-6, 1.5848931924611135e-6,
+      1.0000000000000000e-6, 6.3095734448019325e-7, 3.9810717055349725e-7, 2.5118864315095801e-7,
+      1.5848931924611135e-7, 1.0000000000000000e-7, 6.3095734448019325e-8, 3.9810717055349725e-8,
+      2.5118864315095801e-8, 1.5848931924611135e-8, 1.0000000000000000e-8,
+  };
+  return precisions;
+}
+
+std::uint64_t trial_budget(const CampaignSpec& spec, std::size_t dimension) {
+  if (spec.budget_per_dimension)
+    return *spec.budget_per_dimension * static_cast<std::uint64_t>(dimension);
+  return spec.budget;
+}
+
 TrialKey trial_key(const CampaignSpec& spec, std::size_t trial_index) {
   const std::size_t repetitions = spec.repetitions.size();
   const std::size_t solvers = spec.solvers.size();
@@ -51,7 +89,7 @@ nlohmann::json identity_json(const CampaignSpec& spec) {
   nlohmann::json targets = nlohmann::json::object();
   for (const auto& [problem, values] : spec.targets)
     targets[problem] = values;
-  return {
+  nlohmann::json json = {
       {"name", spec.name},
       {"seed", spec.seed},
       {"budget", spec.budget},
@@ -63,6 +101,15 @@ nlohmann::json identity_json(const CampaignSpec& spec) {
        spec.max_wall_seconds ? nlohmann::json(*spec.max_wall_seconds) : nlohmann::json(nullptr)},
       {"record_points", spec.record_points},
   };
+  // Only when set, so that a campaign without them keeps the identity it always had.
+  if (spec.budget_per_dimension) json["budget_per_dimension"] = *spec.budget_per_dimension;
+  if (spec.suite)
+    json["suite"] = {{"name", spec.suite->name},
+                     {"functions", spec.suite->functions},
+                     {"dimensions", spec.suite->dimensions},
+                     {"instances", spec.suite->instances}};
+  if (!spec.target_precisions.empty()) json["target_precisions"] = spec.target_precisions;
+  return json;
 }
 
 nlohmann::json to_json(const CampaignSpec& spec) {
@@ -99,6 +146,24 @@ CampaignSpec campaign_from_json(const nlohmann::json& json) {
     spec.max_wall_seconds = field<double>(json, "max_wall_seconds", "a number or null");
   spec.record_points = json.value("record_points", std::size_t{0});
   spec.jobs = json.value("jobs", 0u);
+  if (json.contains("budget_per_dimension"))
+    spec.budget_per_dimension =
+        field<std::uint64_t>(json, "budget_per_dimension", "a whole number");
+  if (json.contains("suite")) {
+    const auto suite = field<nlohmann::json>(json, "suite", "an object");
+    if (!suite.is_object()) throw std::invalid_argument("campaign: field 'suite' is not an object");
+    SuiteSpec parsed;
+    parsed.name = field<std::string>(suite, "name", "a string");
+    parsed.functions = field<std::vector<int>>(suite, "functions", "a list of whole numbers");
+    parsed.dimensions =
+        field<std::vector<std::size_t>>(suite, "dimensions", "a list of whole numbers");
+    parsed.instances =
+        field<std::vector<std::uint64_t>>(suite, "instances", "a list of whole numbers");
+    spec.suite = std::move(parsed);
+  }
+  if (json.contains("target_precisions"))
+    spec.target_precisions =
+        field<std::vector<double>>(json, "target_precisions", "a list of numbers");
   return spec;
 }
 

@@ -225,7 +225,7 @@ Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& 
                 std::size_t solver_index, std::uint64_t repetition) {
   const SolverEntry& entry = spec.solvers[solver_index];
   RunOptions run;
-  run.budget = spec.budget;
+  run.budget = trial_budget(spec, problem.dimension());
   run.max_wall_seconds = spec.max_wall_seconds;
   run.record_points = spec.record_points;
   run.seed = trial_seed(spec.seed, problem.id, entry.label, repetition);

@@ -18,6 +18,21 @@
 // gfo::make_solver as text. The same id may appear under several labels; labels are unique.
 // Targets are sorted in descending order (easiest first).
 //
+// COCO's protocol (see the README's BBOB section):
+//   budget_per_dimension = 1000       # instead of budget: 1000 * D evaluations per trial
+//   [suite]                           # instead of problems: every (function, D, instance)
+//   name = "bbob"                     # the one suite known: COCO's 24 noiseless functions
+//   functions = [1, 2, 15]            # default 1..24
+//   dimensions = [2, 5]               # default COCO's 2, 3, 5, 10, 20, 40
+//   instances = [1, 2, 3]             # default 1..15
+//   targets = "bbob"                  # COCO's 51 targets f_opt + 10^k, k = 2, 1.8, ..., -8
+//   # relative_targets = [1e2, 1e-8]  # or distances above f_opt of one's own (not both)
+// Relative targets need every problem's best known value (f_opt); the campaign records the
+// distances (target_precisions) and, per problem, the absolute targets f_opt + distance, which
+// are what a trial's best value is compared with. A suite's problems are ordered by dimension,
+// then function, then instance, and named "bbob-fF-D:instance=K". With budget_per_dimension,
+// `budget` in results.json is the largest trial's budget.
+//
 // Contract: read_campaign_file and parse_campaign check everything a trial would need (each
 // problem and solver is built once) and throw CampaignFileError, whose message is
 // "FILE:LINE: what is wrong; what was expected", before any trial starts. Names, solver labels
@@ -63,6 +78,9 @@ inline constexpr std::int64_t kMaxRecordPoints = 1000000;
 
 inline constexpr WholeSetting kBudgetSetting{
     "budget", 1, INT64_MAX, "a whole number of evaluations > 0, at most 9223372036854775807"};
+inline constexpr WholeSetting kBudgetPerDimensionSetting{
+    "budget_per_dimension", 1, INT64_MAX,
+    "a whole number of evaluations per variable > 0, at most 9223372036854775807"};
 inline constexpr WholeSetting kSeedSetting{"seed", 0, INT64_MAX,
                                            "a whole number >= 0, at most 9223372036854775807"};
 inline constexpr WholeSetting kRepetitionsSetting{"repetitions", 1, kMaxRepetitions,

@@ -29,18 +29,42 @@ struct SolverEntry {
   ParameterMap options;  // as given; results.json records the resolved options
 };
 
+// A benchmark suite named by a campaign file instead of a list of problem ids (campaign_file.hpp):
+// the problems are every (function, dimension, instance) of it, dimension-major, then
+// function, then instance, as COCO orders its suites. Only COCO's "bbob" is known.
+struct SuiteSpec {
+  std::string name;                      // "bbob"
+  std::vector<int> functions;            // 1..24, ascending
+  std::vector<std::size_t> dimensions;   // ascending
+  std::vector<std::uint64_t> instances;  // ascending
+
+  // The problem ids: "bbob-fF-D:instance=K".
+  std::vector<std::string> problem_ids() const;
+};
+
+// COCO's 51 target precisions: 10^k for k = 2, 1.8, ..., -8 (descending), each the double
+// nearest to the decimal value.
+const std::vector<double>& coco_target_precisions();
+
 struct CampaignSpec {
   std::string name;
-  std::string file = "built-in default";   // where it was read from
-  std::uint64_t seed = 1;                  // campaign seed
-  std::uint64_t budget = 10000;            // evaluations per trial
+  std::string file = "built-in default";  // where it was read from
+  std::uint64_t seed = 1;                 // campaign seed
+  std::uint64_t budget = 10000;           // evaluations per trial (with budget_per_dimension:
+                                          // the largest trial's)
+  // When set, a trial's budget is this times its problem's dimension (COCO's protocol).
+  std::optional<std::uint64_t> budget_per_dimension;
+  std::optional<SuiteSpec> suite;          // where the problems came from, when a suite
   std::vector<std::uint64_t> repetitions;  // the `seeds` list, or 1..repetitions
   std::vector<std::string> problems;
   std::vector<SolverEntry> solvers;
   std::map<std::string, std::vector<double>> targets;  // per problem, descending
-  std::optional<double> max_wall_seconds;              // per trial
-  std::size_t record_points = 0;                       // sampled points kept per trial
-  unsigned jobs = 0;                                   // threads used (recorded only)
+  // Relative targets: when not empty, every problem's targets are f_opt + each of these
+  // (descending, > 0), f_opt being its best known value; `targets` holds the sums.
+  std::vector<double> target_precisions;
+  std::optional<double> max_wall_seconds;  // per trial
+  std::size_t record_points = 0;           // sampled points kept per trial
+  unsigned jobs = 0;                       // threads used (recorded only)
 
   std::size_t trial_count() const { return problems.size() * solvers.size() * repetitions.size(); }
 };
@@ -53,10 +77,16 @@ struct TrialKey {
 };
 TrialKey trial_key(const CampaignSpec& spec, std::size_t trial_index);
 
+// The budget of a trial on a problem of `dimension` variables: budget_per_dimension * dimension
+// when set, else budget.
+std::uint64_t trial_budget(const CampaignSpec& spec, std::size_t dimension);
+
 std::uint64_t trial_seed(std::uint64_t campaign_seed, const std::string& problem,
                          const std::string& solver_label, std::uint64_t repetition);
 
-// The "campaign" object of results.json, and back. from_json throws std::invalid_argument
+// The "campaign" object of results.json, and back; budget_per_dimension, suite and
+// target_precisions are written only when set (a campaign without them reads and writes as
+// before they existed). from_json throws std::invalid_argument
 // naming the field that is missing or of the wrong type.
 nlohmann::json to_json(const CampaignSpec& spec);
 CampaignSpec campaign_from_json(const nlohmann::json& json);
