@@ -1,10 +1,14 @@
 #include <gfo/campaign/analysis.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 
 #include <gfo/campaign/statistics.hpp>
+
+#include <set>
+#include <string_view>
 
 namespace gfo::campaign {
 
@@ -170,6 +174,141 @@ Analysis analyze(const ResultSet& results) {
     analysis.groups.push_back(analyze_group(results.campaign, problem, solver, std::move(trials)));
   }
   return analysis;
+}
+
+namespace {
+
+// A decimal whole number without sign or leading zeros, all of `text`.
+template <typename T>
+std::optional<T> whole_number(std::string_view text) {
+  if (text.empty() || (text.size() > 1 && text.front() == '0') || text.front() == '-' ||
+      text.front() == '+')
+    return std::nullopt;
+  T value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::optional<BbobProblemKey> bbob_problem_key(const std::string& id) {
+  std::string_view text = id;
+  if (!text.starts_with("bbob-f")) return std::nullopt;
+  text.remove_prefix(6);
+  std::string_view parameters;
+  if (const auto colon = text.find(':'); colon != std::string_view::npos) {
+    parameters = text.substr(colon + 1);
+    text = text.substr(0, colon);
+  }
+  const auto dash = text.find('-');
+  if (dash == std::string_view::npos) return std::nullopt;
+  const auto function = whole_number<int>(text.substr(0, dash));
+  const auto dimension = whole_number<std::size_t>(text.substr(dash + 1));
+  if (!function || *function < 1 || *function > 24 || !dimension || *dimension < 2)
+    return std::nullopt;
+  BbobProblemKey key{*function, *dimension, 1};
+  if (!parameters.empty()) {
+    if (!parameters.starts_with("instance=")) return std::nullopt;
+    const auto instance = whole_number<std::uint64_t>(parameters.substr(9));
+    if (!instance || *instance < 1) return std::nullopt;
+    key.instance = *instance;
+  }
+  return key;
+}
+
+const std::vector<BbobFunctionGroup>& bbob_function_groups() {
+  static const std::vector<BbobFunctionGroup> groups = {
+      {"separable", "separable (f1-f5)", {1, 2, 3, 4, 5}},
+      {"moderate", "low or moderate conditioning (f6-f9)", {6, 7, 8, 9}},
+      {"ill-conditioned", "high conditioning and unimodal (f10-f14)", {10, 11, 12, 13, 14}},
+      {"multimodal", "multi-modal, adequate global structure (f15-f19)", {15, 16, 17, 18, 19}},
+      {"weakly-structured", "multi-modal, weak global structure (f20-f24)", {20, 21, 22, 23, 24}},
+  };
+  return groups;
+}
+
+const std::vector<BbobRuntimes>* BbobAnalysis::find(const std::string& solver, int function,
+                                                    std::size_t dimension) const {
+  const auto found = samples.find({solver, function, dimension});
+  return found == samples.end() ? nullptr : &found->second;
+}
+
+std::vector<double> BbobAnalysis::runtime_ecdf(
+    const std::string& solver, std::size_t dimension, const std::vector<int>& functions,
+    const std::vector<double>& evaluations_per_dimension) const {
+  std::vector<double> sums(evaluations_per_dimension.size(), 0.0);
+  std::size_t pairs = 0;
+  const double d = static_cast<double>(dimension);
+  for (const int function : functions) {
+    const auto* sample = find(solver, function, dimension);
+    if (sample == nullptr) continue;
+    for (const BbobRuntimes& runtimes : *sample) {
+      if (runtimes.evaluations.empty()) continue;
+      std::vector<double> sorted = runtimes.evaluations;
+      std::sort(sorted.begin(), sorted.end());
+      const double n = static_cast<double>(sorted.size());
+      for (std::size_t i = 0; i < evaluations_per_dimension.size(); ++i) {
+        const double budget = evaluations_per_dimension[i] * d;
+        const auto solved = std::upper_bound(sorted.begin(), sorted.end(), budget) - sorted.begin();
+        sums[i] += static_cast<double>(solved) / n;
+      }
+      ++pairs;
+    }
+  }
+  for (double& sum : sums)
+    sum = pairs == 0 ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(pairs);
+  return sums;
+}
+
+std::optional<BbobAnalysis> analyze_bbob(const ResultSet& results, const Analysis& analysis) {
+  const auto& precisions = results.campaign.target_precisions;
+  if (precisions.empty()) return std::nullopt;
+  BbobAnalysis bbob;
+  bbob.precisions = precisions;
+  std::set<int> functions;
+  std::set<std::size_t> dimensions;
+  std::set<std::string> solvers;
+  // Per (solver, function, dimension): the trials' runs to each precision, in analysis order.
+  std::map<std::tuple<std::string, int, std::size_t>, std::vector<std::vector<RunToTarget>>> runs;
+  for (const GroupAnalysis& group : analysis.groups) {
+    const auto key = bbob_problem_key(group.problem);
+    if (!key || group.targets.size() != precisions.size()) continue;
+    functions.insert(key->function);
+    dimensions.insert(key->dimension);
+    solvers.insert(group.solver);
+    auto& sample = runs[{group.solver, key->function, key->dimension}];
+    sample.resize(precisions.size());
+    for (std::size_t t = 0; t < precisions.size(); ++t) {
+      const TargetAnalysis& target = group.targets[t];
+      for (std::size_t i = 0; i < group.trials.size(); ++i) {
+        const double hit = target.evaluations.values[i];
+        RunToTarget run;
+        if (std::isfinite(hit)) run.evaluations_to_target = static_cast<std::uint64_t>(hit);
+        run.evaluations = group.trials[i]->run.evaluations;
+        sample[t].push_back(run);
+      }
+    }
+  }
+  if (runs.empty()) return std::nullopt;
+  bbob.functions.assign(functions.begin(), functions.end());
+  bbob.dimensions.assign(dimensions.begin(), dimensions.end());
+  for (const auto& solver : analysis.solvers)
+    if (solvers.count(solver)) bbob.solvers.push_back(solver);
+  for (const auto& [key, per_precision] : runs) {
+    auto& out = bbob.samples[key];
+    out.resize(per_precision.size());
+    for (std::size_t t = 0; t < per_precision.size(); ++t) {
+      for (const RunToTarget& run : per_precision[t]) {
+        out[t].evaluations.push_back(run.evaluations_to_target
+                                         ? static_cast<double>(*run.evaluations_to_target)
+                                         : kInfinity);
+        out[t].successes += run.evaluations_to_target ? 1 : 0;
+      }
+      out[t].ert = expected_running_time(per_precision[t]);
+    }
+  }
+  return bbob;
 }
 
 }  // namespace gfo::campaign

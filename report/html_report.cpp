@@ -15,6 +15,7 @@
 #include <gfo/campaign/analysis.hpp>
 #include <gfo/campaign/statistics.hpp>
 #include <gfo/common/files.hpp>
+#include <gfo/problems/bbob.hpp>
 #include <gfo/problems/registry.hpp>
 #include <gfo/problems/robot_apr20.hpp>
 #include <gfo/report/gnuplot.hpp>
@@ -214,6 +215,160 @@ std::string ecdf_plot(Plotter& plotter, const Layout& layout,
               " using 1:2 with steps lw 2 lc " + std::to_string(i + 1) + " title " +
               gnuplot_string(labels[i]);
   return plotter.plot(name, data.str(), script + "\n");
+}
+
+// Evaluations per variable from 1/D to budget/D, about `count` of them evenly spaced in log
+// scale: the x axis of COCO's runtime ECDFs.
+std::vector<double> per_dimension_grid(std::uint64_t budget, std::size_t dimension,
+                                       int count = 150) {
+  const double low = 1.0 / static_cast<double>(dimension);
+  const double high = std::max(static_cast<double>(budget) / static_cast<double>(dimension), 1.0);
+  std::vector<double> grid;
+  for (int i = 0; i < count; ++i)
+    grid.push_back(low * std::pow(high / low, static_cast<double>(i) / (count - 1)));
+  return grid;
+}
+
+std::string precision_text(double precision) {
+  const double exponent = std::log10(precision);
+  if (std::abs(exponent - std::round(exponent)) < 1e-9)
+    return "1e" + std::to_string(static_cast<int>(std::round(exponent)));
+  return format_real(precision);
+}
+
+// COCO's runtime ECDF of every solver over `functions` in dimension `dimension`.
+std::string bbob_ecdf_plot(Plotter& plotter, const campaign::BbobAnalysis& bbob,
+                           const std::vector<int>& functions, std::size_t dimension,
+                           std::uint64_t budget, const std::string& name,
+                           const std::string& title) {
+  const auto grid = per_dimension_grid(budget, dimension);
+  std::ostringstream data;
+  std::vector<std::string> labels;
+  for (const auto& solver : bbob.solvers) {
+    const auto shares = bbob.runtime_ecdf(solver, dimension, functions, grid);
+    if (shares.empty() || std::isnan(shares.front())) continue;
+    labels.push_back(solver);
+    data << "# " << printable_text(solver) << "\n";
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      data << gnuplot_number(grid[i]) << ' ' << gnuplot_number(shares[i]) << '\n';
+    data << "\n\n";
+  }
+  if (labels.empty()) return "";
+  std::string script =
+      std::string("set logscale x\nset grid\nset key outside right top\nset yrange [0:1.02]\n") +
+      "set xlabel 'evaluations / dimension'\nset ylabel " +
+      gnuplot_string("share of (function, target) pairs, " +
+                     std::to_string(bbob.precisions.size()) + " targets") +
+      "\nset title " + gnuplot_string(title) + "\nplot ";
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    script += (i ? ", " : "") + std::string("datafile index ") + std::to_string(i) +
+              " using 1:2 with steps lw 2 lc " + std::to_string(i + 1) + " title " +
+              gnuplot_string(labels[i]);
+  return plotter.plot(name, data.str(), script + "\n", 640, 420);
+}
+
+// ERT / D against D for one function: per solver, at the easy and the final precision.
+std::string bbob_ert_plot(Plotter& plotter, const campaign::BbobAnalysis& bbob, int function,
+                          std::size_t easy, std::size_t final, const std::string& name) {
+  std::ostringstream data;
+  std::vector<std::string> labels;
+  bool any = false;
+  for (const auto& solver : bbob.solvers) {
+    labels.push_back(solver);
+    data << "# " << printable_text(solver) << ": D, ERT/D at "
+         << printable_text(precision_text(bbob.precisions[easy])) << " and "
+         << printable_text(precision_text(bbob.precisions[final])) << "\n";
+    for (const std::size_t dimension : bbob.dimensions) {
+      const auto* sample = bbob.find(solver, function, dimension);
+      const double d = static_cast<double>(dimension);
+      const auto value = [&](std::size_t t) {
+        if (sample == nullptr || !(*sample)[t].ert) return kInfinity;
+        any = true;
+        return *(*sample)[t].ert / d;
+      };
+      data << dimension << ' ' << gnuplot_number(value(easy)) << ' ' << gnuplot_number(value(final))
+           << '\n';
+    }
+    data << "\n\n";
+  }
+  std::string title = "f" + std::to_string(function) + " " + bbob_function_info(function).name +
+                      ": ERT / D (solid: df " + precision_text(bbob.precisions[final]) +
+                      ", dashed: df " + precision_text(bbob.precisions[easy]) + ")";
+  std::string script =
+      std::string("set logscale xy\nset grid\nset key outside right top\n") + "set xtics (";
+  for (std::size_t i = 0; i < bbob.dimensions.size(); ++i)
+    script += (i ? ", " : "") + std::to_string(bbob.dimensions[i]);
+  script += ")\nset xrange [" + gnuplot_number(bbob.dimensions.front() / 1.2) + ":" +
+            gnuplot_number(bbob.dimensions.back() * 1.2) + "]\n";
+  script += "set xlabel 'dimension'\nset ylabel 'ERT / dimension'\nset title " +
+            gnuplot_string(title) + "\n";
+  if (!any)
+    script += "set yrange [1:10]\nset label 1 'no target reached' at graph 0.5, 0.5 center\n";
+  script += "plot ";
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const std::string color = " lc " + std::to_string(i + 1);
+    script += (i ? ", " : "") + std::string("datafile index ") + std::to_string(i) +
+              " using 1:3 with linespoints lw 2 pt 7" + color + " title " +
+              gnuplot_string(labels[i]) + ", datafile index " + std::to_string(i) +
+              " using 1:2 with linespoints dt 2 pt 6" + color + " notitle";
+  }
+  return plotter.plot(name, data.str(), script + "\n", 640, 420);
+}
+
+// The BBOB section: COCO's views first (ECDFs per dimension over every function and per
+// function group, ERT / D against D per function).
+std::string bbob_section(Plotter& plotter, const campaign::BbobAnalysis& bbob,
+                         const campaign::CampaignSpec& spec) {
+  std::string body = "<h2 id=\"bbob\">COCO's BBOB view</h2>\n<p>" +
+                     std::to_string(bbob.functions.size()) + " functions in dimensions ";
+  for (std::size_t i = 0; i < bbob.dimensions.size(); ++i)
+    body += (i ? ", " : "") + std::to_string(bbob.dimensions[i]);
+  body += "; " + std::to_string(bbob.precisions.size()) + " targets f_opt + df, df from " +
+          html(precision_text(bbob.precisions.front())) + " to " +
+          html(precision_text(bbob.precisions.back())) +
+          ". Runtime ECDFs: per (function, target) pair the share of trials (every instance "
+          "and repetition) that reached the target within x evaluations per variable, averaged "
+          "over the pairs, without simulated restarts. ERT: evaluations of every trial until it "
+          "reached the target (all of them when it never did), divided by the trials that "
+          "reached it.</p>\n";
+  body += "<h3>Runtime ECDFs over all functions</h3>\n";
+  for (const std::size_t dimension : bbob.dimensions) {
+    const std::string d = std::to_string(dimension);
+    const std::uint64_t budget = campaign::trial_budget(spec, dimension);
+    const std::string plot =
+        bbob_ecdf_plot(plotter, bbob, bbob.functions, dimension, budget, "bbob-ecdf-all-" + d + "d",
+                       "all functions, " + d + "-D");
+    if (!plot.empty()) body += image(plot, "runtime ECDF over all functions, " + d + "-D");
+  }
+  body += "<h3>Runtime ECDFs per function group</h3>\n";
+  for (const auto& group : campaign::bbob_function_groups()) {
+    std::vector<int> present;
+    for (const int f : group.functions)
+      if (std::find(bbob.functions.begin(), bbob.functions.end(), f) != bbob.functions.end())
+        present.push_back(f);
+    if (present.empty()) continue;
+    for (const std::size_t dimension : bbob.dimensions) {
+      const std::string d = std::to_string(dimension);
+      const std::string plot =
+          bbob_ecdf_plot(plotter, bbob, present, dimension, campaign::trial_budget(spec, dimension),
+                         "bbob-ecdf-" + group.name + "-" + d + "d", group.title + ", " + d + "-D");
+      if (!plot.empty()) body += image(plot, group.title + ", " + d + "-D");
+    }
+  }
+  // The final precision and the easy one COCO's scaling figures also show (10 when listed).
+  const std::size_t final = bbob.precisions.size() - 1;
+  std::size_t easy = 0;
+  for (std::size_t t = 0; t < bbob.precisions.size(); ++t)
+    if (bbob.precisions[t] <= 10.0) {
+      easy = t;
+      break;
+    }
+  body += "<h3>ERT / dimension against dimension</h3>\n";
+  for (const int function : bbob.functions)
+    body += image(bbob_ert_plot(plotter, bbob, function, easy, final,
+                                "bbob-ert-f" + std::to_string(function)),
+                  "f" + std::to_string(function) + ": ERT / D against D");
+  return body;
 }
 
 const campaign::Trial* best_trial(const Trials& trials) {
@@ -539,6 +694,9 @@ ReportOutput write_report(const campaign::ResultSet& results, const ReportOption
     body += "<tr><td>" + html(key) + "</td><td class=\"text\">" +
             html(value.is_string() ? value.get<std::string>() : value.dump()) + "</td></tr>\n";
   body += "</table>\n";
+
+  if (const auto bbob = campaign::analyze_bbob(results, layout.analysis))
+    body += bbob_section(plotter, *bbob, spec);
 
   body += "<h2>All problems</h2>\n";
   const std::string aggregate = ecdf_plot(plotter, layout, layout.problems, budget, "ecdf-all",

@@ -26,6 +26,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -93,5 +94,75 @@ struct Analysis {
 };
 
 Analysis analyze(const ResultSet& results);
+
+// COCO's view of a result set on BBOB problems with relative targets (campaign_file.hpp:
+// a [suite] or "bbob-fF-D[:instance=K]" ids, and targets = "bbob" or relative_targets).
+//
+// Definitions (Hansen et al., "COCO: Performance Assessment", arXiv:1605.03560; cocopp):
+// - A problem of COCO is (function, dimension); its instances are pooled, so a sample is every
+//   trial of a solver on every instance of the function in that dimension, instance by
+//   instance in the analysis's order, each instance's trials in theirs.
+// - A trial's runtime to precision Δf: the first evaluation at which best f <= f_opt + Δf (the
+//   campaign's absolute target for it), +infinity when never.
+// - ERT(Δf) = (sum over every trial of its evaluations until it reached f_opt + Δf or, when it
+//   never did, all its evaluations) / (number of trials that reached it); none when no trial
+//   did (statistics.hpp's expected_running_time, summed in the sample's order).
+// - The runtime ECDF over a set of functions in dimension D at x evaluations per variable: the
+//   mean, over every (function, Δf) pair of the set, of the share of the pair's trials whose
+//   runtime is <= x * D. Each pair weighs the same whatever its number of trials. This is
+//   COCO's empirical runtime distribution without its simulated restarts: a trial that never
+//   reached a target counts as unsolved at every x (cocopp draws restarts among the trials,
+//   which extends the curve beyond the budget; up to the budget the two agree when every trial
+//   runs its whole budget).
+// - Function groups, COCO's: separable f1-f5, low or moderate conditioning f6-f9, high
+//   conditioning and unimodal f10-f14, multi-modal with adequate global structure f15-f19,
+//   multi-modal with weak global structure f20-f24.
+
+// The function, dimension and instance of a BBOB problem id ("bbob-f15-10", instance 1, or
+// "bbob-f15-10:instance=3"); nullopt for any other id.
+struct BbobProblemKey {
+  int function = 0;
+  std::size_t dimension = 0;
+  std::uint64_t instance = 1;
+};
+std::optional<BbobProblemKey> bbob_problem_key(const std::string& id);
+
+struct BbobFunctionGroup {
+  std::string name;   // "separable", ...
+  std::string title;  // "separable (f1-f5)"
+  std::vector<int> functions;
+};
+const std::vector<BbobFunctionGroup>& bbob_function_groups();
+
+// One (solver, function, dimension) sample at one precision.
+struct BbobRuntimes {
+  std::vector<double> evaluations;  // per trial, +infinity when never reached
+  std::size_t successes = 0;
+  std::optional<double> ert;
+};
+
+struct BbobAnalysis {
+  std::vector<double> precisions;       // Δf, descending (the campaign's target_precisions)
+  std::vector<std::string> solvers;     // labels, in the analysis's order
+  std::vector<int> functions;           // ascending
+  std::vector<std::size_t> dimensions;  // ascending
+  // Per (solver, function, dimension): one BbobRuntimes per precision.
+  std::map<std::tuple<std::string, int, std::size_t>, std::vector<BbobRuntimes>> samples;
+
+  // nullptr when the solver has no trial on that function in that dimension.
+  const std::vector<BbobRuntimes>* find(const std::string& solver, int function,
+                                        std::size_t dimension) const;
+
+  // The runtime ECDF (see the definitions) of `solver` over `functions` in `dimension` at each
+  // of `evaluations_per_dimension`; functions without trials are left out, and every value is
+  // NaN when none has any.
+  std::vector<double> runtime_ecdf(const std::string& solver, std::size_t dimension,
+                                   const std::vector<int>& functions,
+                                   const std::vector<double>& evaluations_per_dimension) const;
+};
+
+// nullopt unless the campaign has relative targets (target_precisions) and at least one of its
+// groups is on a BBOB problem; groups on other problems are left out.
+std::optional<BbobAnalysis> analyze_bbob(const ResultSet& results, const Analysis& analysis);
 
 }  // namespace gfo::campaign
