@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(gfobench VERSION 0.1.0 LANGUAGES CXX)
 
 # gfobench as a library: one target per top-level folder (common, problems, solvers, campaign,
-# report, cli), public headers under include/gfo/, and gfobench::gfobench linking them all.
+# report, export, cli), public headers under include/gfo/, and gfobench::gfobench linking them all.
 # Tests, benchmarks and the program are built when gfobench is the top-level project.
 
 set(CMAKE_CXX_STANDARD 20)
@@ -36,6 +36,7 @@ add_subdirectory(problems)
 add_subdirectory(solvers)
 add_subdirectory(campaign)
 add_subdirectory(report)
+add_subdirectory(export)
 add_subdirectory(cli)
 
 # Everything at once: what an outside project links.
@@ -43,7 +44,7 @@ add_library(gfo_gfobench INTERFACE)
 add_library(gfobench::gfobench ALIAS gfo_gfobench)
 set_target_properties(gfo_gfobench PROPERTIES EXPORT_NAME gfobench)
 target_link_libraries(gfo_gfobench INTERFACE gfo_common gfo_problems gfo_solvers gfo_campaign
-  gfo_report gfo_cli)
+  gfo_report gfo_export gfo_cli)
 
 if(GFO_BUILD_PYTHON)
   add_subdirectory(python)

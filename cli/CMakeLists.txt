@@ -3,11 +3,12 @@
 gfo_library(cli
   campaign_commands.cpp
   command_line.cpp
+  export_commands.cpp
   problem_commands.cpp
   report_commands.cpp
   solver_commands.cpp
 )
-target_link_libraries(gfo_cli PUBLIC gfo_campaign gfo_report)
+target_link_libraries(gfo_cli PUBLIC gfo_campaign gfo_report gfo_export)
 target_link_libraries(gfo_cli PRIVATE gfo_problems gfo_solvers gfo_common CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_include_directories(gfo_cli PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

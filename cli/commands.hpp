@@ -13,6 +13,8 @@ void add_solver_commands(CLI::App& app, CLI::App& list);
 void add_campaign_commands(CLI::App& app);
 // compare, report, history
 void add_report_commands(CLI::App& app);
+// export
+void add_export_commands(CLI::App& app);
 
 // Thrown by commands for input the user must correct; main prints it and exits with 2.
 struct UsageError : std::runtime_error {

@@ -1,0 +1,55 @@
+// export: a result set in IOHprofiler's or COCO's data format (export/).
+#include <iostream>
+#include <memory>
+
+#include <gfo/campaign/results.hpp>
+#include <gfo/export/export.hpp>
+#include "cli/commands.hpp"
+
+namespace gfo::cli {
+
+namespace {
+
+struct ExportArguments {
+  std::string results;
+  std::string format;
+  std::string out;
+};
+
+void run_export(const ExportArguments& arguments) {
+  campaign::ResultSet results;
+  try {
+    results = campaign::load_results(arguments.results);
+  } catch (const std::exception& error) {
+    throw UsageError(error.what());
+  }
+  data_export::ExportOutput output;
+  try {
+    output = arguments.format == "coco" ? data_export::export_coco(results, arguments.out)
+                                        : data_export::export_iohprofiler(results, arguments.out);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
+  for (const auto& note : output.notes)
+    std::cerr << "gfobench: note: " << note << '\n';
+  std::cout << "exported " << output.runs << " runs (" << output.files.size() << " files, "
+            << arguments.format << " format) into " << arguments.out << '\n';
+}
+
+}  // namespace
+
+void add_export_commands(CLI::App& app) {
+  auto arguments = std::make_shared<ExportArguments>();
+  auto* command = app.add_subcommand(
+      "export",
+      "write a result set in IOHprofiler's format (for IOHanalyzer) or COCO's (for cocopp; BBOB "
+      "problems only), one folder per solver");
+  command->add_option("RESULTS", arguments->results, "result file or folder")->required();
+  command->add_option("--format", arguments->format, "iohprofiler or coco")
+      ->required()
+      ->check(CLI::IsMember({"iohprofiler", "coco"}));
+  command->add_option("--out", arguments->out, "output folder (created when missing)")->required();
+  command->callback([arguments] { run_export(*arguments); });
+}
+
+}  // namespace gfo::cli
