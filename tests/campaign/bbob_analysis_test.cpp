@@ -1,0 +1,143 @@
+// COCO's ERT and runtime ECDFs (analyze_bbob) against values worked by hand from their
+// definitions on a small made-up result set.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include <gfo/campaign/analysis.hpp>
+
+namespace gfo::campaign {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Trial make_trial(const std::string& problem, std::vector<TracePoint> trace,
+                 std::uint64_t evaluations, const std::vector<double>& targets) {
+  Trial trial;
+  trial.run.problem = problem;
+  trial.run.trace = std::move(trace);
+  trial.run.best_f = trial.run.trace.back().best_f;
+  trial.run.evaluations = evaluations;
+  trial.run.termination = Termination::budget_exhausted;
+  trial.label = "s";
+  trial.solver_id = "mc";
+  for (const double target : targets) {
+    std::optional<std::uint64_t> hit;
+    for (const auto& point : trial.run.trace)
+      if (point.best_f <= target) {
+        hit = point.evaluation;
+        break;
+      }
+    trial.evaluations_to_target.push_back({target, hit});
+  }
+  return trial;
+}
+
+// Precisions 1 and 0.01 above f_opt = 0 (the analysis reads the campaign's absolute targets):
+//   f1 2-D instance 1: 5 at 1, 0.5 at 10, 0.001 at 40, 100 evaluations -> hits 10, 40;
+//   f1 2-D instance 2: 3 at 1, 0.2 at 60, 100 evaluations             -> hits 60, never;
+//   f2 2-D instance 1: 50 at 1, stopped after 80                       -> never, never;
+//   f1 5-D instance 1: 2 at 1, 0.5 at 250, 500 evaluations            -> hits 250, never;
+//   sphere-2 (not BBOB): left out.
+ResultSet hand_set() {
+  ResultSet set;
+  const std::vector<double> targets = {1.0, 0.01};
+  set.campaign.target_precisions = targets;
+  set.campaign.problems = {"bbob-f1-2:instance=1", "bbob-f1-2:instance=2", "bbob-f2-2:instance=1",
+                           "bbob-f1-5:instance=1", "sphere-2"};
+  set.campaign.solvers = {{"s", "mc", {}}};
+  for (const auto& problem : set.campaign.problems)
+    set.campaign.targets[problem] = targets;
+  set.trials.push_back(
+      make_trial("bbob-f1-2:instance=1", {{1, 5.0}, {10, 0.5}, {40, 0.001}}, 100, targets));
+  set.trials.push_back(make_trial("bbob-f1-2:instance=2", {{1, 3.0}, {60, 0.2}}, 100, targets));
+  set.trials.push_back(make_trial("bbob-f2-2:instance=1", {{1, 50.0}}, 80, targets));
+  set.trials.push_back(make_trial("bbob-f1-5:instance=1", {{1, 2.0}, {250, 0.5}}, 500, targets));
+  set.trials.push_back(make_trial("sphere-2", {{1, 0.0}}, 10, targets));
+  return set;
+}
+
+TEST(BbobAnalysis, ErtPoolsInstancesAndCountsWholeRunsOfFailures) {
+  const ResultSet set = hand_set();
+  const Analysis analysis = analyze(set);
+  const auto bbob = analyze_bbob(set, analysis);
+  ASSERT_TRUE(bbob);
+  EXPECT_EQ(bbob->functions, (std::vector<int>{1, 2}));
+  EXPECT_EQ(bbob->dimensions, (std::vector<std::size_t>{2, 5}));
+  EXPECT_EQ(bbob->solvers, (std::vector<std::string>{"s"}));
+  const auto* f1 = bbob->find("s", 1, 2);
+  ASSERT_NE(f1, nullptr);
+  ASSERT_EQ(f1->size(), 2u);
+  // df = 1: (10 + 60) / 2; df = 0.01: (40 + 100) / 1.
+  EXPECT_DOUBLE_EQ(*(*f1)[0].ert, 35.0);
+  EXPECT_EQ((*f1)[0].successes, 2u);
+  EXPECT_DOUBLE_EQ(*(*f1)[1].ert, 140.0);
+  EXPECT_EQ((*f1)[1].evaluations, (std::vector<double>{40.0, kInf}));
+  const auto* f2 = bbob->find("s", 2, 2);
+  ASSERT_NE(f2, nullptr);
+  EXPECT_FALSE((*f2)[0].ert);
+  EXPECT_DOUBLE_EQ(*(*bbob->find("s", 1, 5))[0].ert, 250.0);
+  EXPECT_EQ(bbob->find("s", 2, 5), nullptr);
+  EXPECT_EQ(bbob->find("t", 1, 2), nullptr);
+}
+
+TEST(BbobAnalysis, RuntimeEcdfAveragesFunctionTargetPairs) {
+  const ResultSet set = hand_set();
+  const auto bbob = analyze_bbob(set, analyze(set));
+  ASSERT_TRUE(bbob);
+  // 2-D pairs: (f1, 1) runtimes 10, 60; (f1, 0.01) 40, never; (f2, 1) never; (f2, 0.01) never.
+  // At x evaluations per variable the budget is 2x: 2x = 2 -> 0; 10 -> 1/2 of one pair;
+  // 40 -> 1/2 + 1/2; 60 -> 1 + 1/2; each divided by the 4 pairs.
+  const auto all = bbob->runtime_ecdf("s", 2, {1, 2}, {1.0, 5.0, 20.0, 30.0, 1e6});
+  EXPECT_EQ(all, (std::vector<double>{0.0, 0.125, 0.25, 0.375, 0.375}));
+  // f1 alone: the same sums over 2 pairs; 9.99 per variable is 19.98 evaluations.
+  EXPECT_EQ(bbob->runtime_ecdf("s", 2, {1}, {4.99, 9.99, 30.0}),
+            (std::vector<double>{0.0, 0.25, 0.75}));
+  // 5-D: (f1, 1) solved at 250 = 50 * 5, (f1, 0.01) never.
+  EXPECT_EQ(bbob->runtime_ecdf("s", 5, {1, 2}, {49.0, 50.0}), (std::vector<double>{0.0, 0.5}));
+  // No trial on f3: NaN.
+  const auto none = bbob->runtime_ecdf("s", 2, {3}, {1.0});
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_TRUE(std::isnan(none[0]));
+}
+
+TEST(BbobAnalysis, OnlyForRelativeTargetsOnBbobProblems) {
+  ResultSet set = hand_set();
+  set.campaign.target_precisions.clear();
+  EXPECT_FALSE(analyze_bbob(set, analyze(set)));
+  ResultSet other = hand_set();
+  other.trials.erase(other.trials.begin(), other.trials.begin() + 4);  // sphere-2 only
+  EXPECT_FALSE(analyze_bbob(other, analyze(other)));
+}
+
+TEST(BbobAnalysis, ProblemKeysAndCocosFunctionGroups) {
+  const auto plain = bbob_problem_key("bbob-f15-10");
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(plain->function, 15);
+  EXPECT_EQ(plain->dimension, 10u);
+  EXPECT_EQ(plain->instance, 1u);
+  const auto instance = bbob_problem_key("bbob-f3-40:instance=12");
+  ASSERT_TRUE(instance);
+  EXPECT_EQ(instance->instance, 12u);
+  for (const char* bad : {"bbob-f25-2", "bbob-f0-2", "bbob-f1-1", "bbob-f01-2", "bbob-f1-02",
+                          "bbob-f1-2:grid=3", "bbob-f1-2:instance=0", "sphere-2", "bbob-f1"})
+    EXPECT_FALSE(bbob_problem_key(bad)) << bad;
+  // COCO's five groups: 5, 4, 5, 5, 5 functions, together f1-f24 once each.
+  const auto& groups = bbob_function_groups();
+  ASSERT_EQ(groups.size(), 5u);
+  EXPECT_EQ(groups[1].functions, (std::vector<int>{6, 7, 8, 9}));
+  EXPECT_EQ(groups[2].functions.front(), 10);
+  EXPECT_EQ(groups[3].functions.front(), 15);
+  EXPECT_EQ(groups[4].functions.back(), 24);
+  std::set<int> all;
+  for (const auto& group : groups)
+    all.insert(group.functions.begin(), group.functions.end());
+  EXPECT_EQ(all.size(), 24u);
+  EXPECT_EQ(*all.begin(), 1);
+  EXPECT_EQ(*all.rbegin(), 24);
+}
+
+}  // namespace
+}  // namespace gfo::campaign
