@@ -126,7 +126,7 @@ Grouped group_trials(const campaign::ResultSet& results, bool bbob_only) {
       } else {
         info.function_name = family_of(id, info.dimension);
         const auto number = other_functions.emplace(info.function_name,
-                                                    static_cast<int>(other_functions.size()) + 1);
+                                                    static_cast<int>(other_functions.size()) + 101);
         info.function = number.first->second;
       }
       found = grouped.problems.emplace(id, std::move(info)).first;
@@ -140,8 +140,7 @@ Grouped group_trials(const campaign::ResultSet& results, bool bbob_only) {
     }
     const auto label = label_index.emplace(trial.label, grouped.labels.size());
     if (label.second) grouped.labels.push_back(trial.label);
-    // BBOB and other functions never share a number space: others go after 24.
-    const int function_key = info.bbob ? info.function : 100 + info.function;
+    const int function_key = info.function;  // BBOB's 1-24, the others' 101, 102, ...
     Scenario& scenario = grouped.scenarios[{label.first->second, function_key, info.dimension}];
     if (scenario.runs.empty()) {
       scenario.label = trial.label;
