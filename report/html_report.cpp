@@ -695,8 +695,19 @@ ReportOutput write_report(const campaign::ResultSet& results, const ReportOption
             html(value.is_string() ? value.get<std::string>() : value.dump()) + "</td></tr>\n";
   body += "</table>\n";
 
-  if (const auto bbob = campaign::analyze_bbob(results, layout.analysis))
+  // A BBOB campaign's problems are instances: COCO's view pools them per function, and
+  // replaces their sections (hundreds of instances would give hundreds of plots).
+  std::set<std::string> pooled;
+  if (const auto bbob = campaign::analyze_bbob(results, layout.analysis)) {
     body += bbob_section(plotter, *bbob, spec);
+    for (const auto& group : layout.analysis.groups)
+      if (campaign::bbob_problem_key(group.problem) &&
+          group.targets.size() == bbob->precisions.size())
+        pooled.insert(group.problem);
+    output.notes.push_back(std::to_string(pooled.size()) +
+                           " BBOB problems are shown in COCO's view only, without sections of "
+                           "their own (summary.csv has every number)");
+  }
 
   body += "<h2>All problems</h2>\n";
   const std::string aggregate = ecdf_plot(plotter, layout, layout.problems, budget, "ecdf-all",
@@ -714,6 +725,7 @@ ReportOutput write_report(const campaign::ResultSet& results, const ReportOption
 
   for (std::size_t p = 0; p < layout.problems.size(); ++p) {
     const std::string& problem = layout.problems[p];
+    if (pooled.count(problem)) continue;
     const std::string stem = std::to_string(p) + "-" + slug(problem);
     body += "<h2 id=\"" + html(slug(problem)) + "\">" + html(problem) + "</h2>\n";
     body += summary_table(layout, problem);

@@ -99,3 +99,7 @@ gfo_test(test_solver_options solvers/options_test.cpp)
 target_link_libraries(test_solver_options PRIVATE gfobench::cli)
 gfo_test(test_export export/export_test.cpp)
 target_link_libraries(test_export PRIVATE gfobench::export gfobench::common)
+# The small BBOB campaign end to end: run, report, both exports read back (needs gnuplot).
+add_test(NAME bbob_campaign_exports COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export/bbob_campaign_test.sh
+  $<TARGET_FILE:gfobench> ${CMAKE_CURRENT_SOURCE_DIR}/export/check_exports.py
+  ${CMAKE_CURRENT_BINARY_DIR}/bbob_campaign_exports)

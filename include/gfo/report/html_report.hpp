@@ -20,6 +20,11 @@
 //   (force-surface-<problem>-best.png, -table2.png), and the paper's published fav as a
 //   reference line in the convergence plot; for 2-D problems the landscape as contours with the
 //   points each solver sampled (the best points when a trial recorded none).
+// - A campaign with relative targets on BBOB problems (campaign/analysis.hpp's analyze_bbob)
+//   shows COCO's view first: per dimension the runtime ECDF over all functions, per function
+//   group and dimension one ECDF (x: evaluations / D), per function ERT / D against D at the
+//   final precision (solid) and the first at or below 10 (dashed). Its BBOB problems (instances)
+//   then have no sections of their own (a note says so).
 // - The summary table and the runtime ECDFs show the analysis of the result set
 //   (gfo/campaign/analysis.hpp), the numbers summary.csv and compare show too.
 // - Problems are rebuilt by id through options.problem_lookup (default gfo::make_problem) for the
