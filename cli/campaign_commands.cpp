@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 
+#include <gfo/campaign/analysis.hpp>
 #include <gfo/campaign/campaign_file.hpp>
 #include <gfo/campaign/runner.hpp>
 #include <gfo/campaign/summary.hpp>
@@ -166,6 +167,48 @@ void print_summary(const std::vector<campaign::SummaryRow>& rows) {
                  "the successes)\n";
 }
 
+// COCO's summary of a BBOB campaign instead of one table per instance: per solver and
+// dimension, the runtime ECDF at the budget (share of (function, target) pairs solved) and the
+// functions on which some trial reached the final target. False when it is not one.
+bool print_bbob_summary(const campaign::ResultSet& results) {
+  const campaign::Analysis analysis = campaign::analyze(results);
+  const auto bbob = campaign::analyze_bbob(results, analysis);
+  if (!bbob) return false;
+  std::vector<std::string> header = {"solver"};
+  for (const std::size_t d : bbob->dimensions) {
+    header.push_back(std::to_string(d) + "-D pairs solved");
+    header.push_back(std::to_string(d) + "-D functions to final target");
+  }
+  TextTable table(header);
+  for (const auto& solver : bbob->solvers) {
+    std::vector<std::string> cells = {solver};
+    for (const std::size_t d : bbob->dimensions) {
+      const double budget_per_d =
+          static_cast<double>(campaign::trial_budget(results.campaign, d)) / static_cast<double>(d);
+      cells.push_back(
+          share_text(bbob->runtime_ecdf(solver, d, bbob->functions, {budget_per_d})[0]));
+      std::size_t solved = 0, present = 0;
+      for (const int f : bbob->functions)
+        if (const auto* sample = bbob->find(solver, f, d)) {
+          ++present;
+          solved += sample->back().successes > 0 ? 1 : 0;
+        }
+      cells.push_back(std::to_string(solved) + " of " + std::to_string(present));
+    }
+    table.add(std::move(cells));
+  }
+  std::cout << "\nCOCO's view (" << bbob->functions.size() << " BBOB functions, "
+            << bbob->precisions.size() << " targets per function)\n";
+  table.print(std::cout);
+  std::cout << "\npairs solved: the runtime ECDF at the budget, the share of (function, target) "
+               "pairs reached, each pair by the share of its trials; functions to final target: "
+               "those where a trial reached f_opt + "
+            << format_significant(bbob->precisions.back(), 3)
+            << ". summary.csv has every instance and target; 'gfobench report' the ECDFs and "
+               "ERTs.\n";
+  return true;
+}
+
 int run(const RunArguments& arguments) {
   const campaign::CampaignSpec spec = arguments.campaign_file.empty()
                                           ? campaign::default_campaign()
@@ -226,7 +269,7 @@ int run(const RunArguments& arguments) {
   if (outcome.resumed != 0)
     std::cerr << "gfobench: resumed " << outcome.resumed << " trials from "
               << outcome.journal.string() << "\n";
-  print_summary(campaign::summarize(outcome.results));
+  if (!print_bbob_summary(outcome.results)) print_summary(campaign::summarize(outcome.results));
   std::cout << "\nwritten: " << (options.out_dir / "results.json").string() << ", "
             << (options.out_dir / "summary.csv").string() << "\n";
   return 0;

@@ -262,8 +262,8 @@ std::string bbob_ecdf_plot(Plotter& plotter, const campaign::BbobAnalysis& bbob,
       "\nset title " + gnuplot_string(title) + "\nplot ";
   for (std::size_t i = 0; i < labels.size(); ++i)
     script += (i ? ", " : "") + std::string("datafile index ") + std::to_string(i) +
-              " using 1:2 with steps lw 2 lc " + std::to_string(i + 1) + " title " +
-              gnuplot_string(labels[i]);
+              " using 1:2 with steps lw 2 lc " + std::to_string(i % 8 + 1) + " dt " +
+              std::to_string(i / 8 + 1) + " title " + gnuplot_string(labels[i]);
   return plotter.plot(name, data.str(), script + "\n", 640, 420);
 }
 
@@ -306,9 +306,11 @@ std::string bbob_ert_plot(Plotter& plotter, const campaign::BbobAnalysis& bbob, 
     script += "set yrange [1:10]\nset label 1 'no target reached' at graph 0.5, 0.5 center\n";
   script += "plot ";
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    const std::string color = " lc " + std::to_string(i + 1);
+    // gnuplot's default colours repeat after 8: the point type tells the ninth from the first.
+    const std::string color = " lc " + std::to_string(i % 8 + 1);
+    const std::string point = i < 8 ? " pt 7" : " pt 5";
     script += (i ? ", " : "") + std::string("datafile index ") + std::to_string(i) +
-              " using 1:3 with linespoints lw 2 pt 7" + color + " title " +
+              " using 1:3 with linespoints lw 2" + point + color + " title " +
               gnuplot_string(labels[i]) + ", datafile index " + std::to_string(i) +
               " using 1:2 with linespoints dt 2 pt 6" + color + " notitle";
   }

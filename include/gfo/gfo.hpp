@@ -7,6 +7,7 @@
 #include <gfo/campaign/runner.hpp>
 #include <gfo/cli/command_line.hpp>
 #include <gfo/common/parameters.hpp>
+#include <gfo/export/export.hpp>
 #include <gfo/problems/problem.hpp>
 #include <gfo/problems/registry.hpp>
 #include <gfo/report/compare.hpp>
