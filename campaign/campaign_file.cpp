@@ -391,10 +391,13 @@ CampaignSpec parse_campaign(std::string_view toml_text, const std::string& sourc
       largest_dimension = std::max(largest_dimension, problem.dimension());
     }
   }
-  for (const auto& element :
-       problems == nullptr
-           ? toml::array{}
-           : reader.nonempty_array(*problems, "problems", "a non-empty list of problem ids")) {
+  // By reference: a copy of the list would lose the elements' lines for the messages.
+  static const toml::array kNoProblems;
+  const toml::array& listed =
+      problems == nullptr
+          ? kNoProblems
+          : reader.nonempty_array(*problems, "problems", "a non-empty list of problem ids");
+  for (const auto& element : listed) {
     const std::string given = reader.name(element, "problems");
     std::string id;
     try {
