@@ -15,6 +15,8 @@ void add_campaign_commands(CLI::App& app);
 void add_report_commands(CLI::App& app);
 // export
 void add_export_commands(CLI::App& app);
+// studio
+void add_studio_command(CLI::App& app);
 
 // Thrown by commands for input the user must correct; main prints it and exits with 2.
 struct UsageError : std::runtime_error {

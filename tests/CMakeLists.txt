@@ -103,3 +103,5 @@ target_link_libraries(test_export PRIVATE gfobench::export gfobench::common)
 add_test(NAME bbob_campaign_exports COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export/bbob_campaign_test.sh
   $<TARGET_FILE:gfobench> ${CMAKE_CURRENT_SOURCE_DIR}/export/check_exports.py
   ${CMAKE_CURRENT_BINARY_DIR}/bbob_campaign_exports)
+# The teaching page's server and page (studio/).
+add_subdirectory(studio)
