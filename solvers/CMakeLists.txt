@@ -26,3 +26,18 @@ target_include_directories(gfo_solvers PRIVATE ${PROJECT_SOURCE_DIR})
 # Eigen's eigensolver, compiled for AVX-512 by GCC 12, draws false "may be used uninitialized"
 # warnings from inside Eigen's packet kernels.
 set_source_files_properties(cmaes.cpp ga/frame.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+
+# pagmo2 (Debian's libpagmo-dev) in a target of its own: pagmo's headers hold Eigen objects laid
+# out as in Debian's generic x86-64 build of libpagmo, so the one source that includes them is
+# compiled without -march=native and without EIGEN_DONT_VECTORIZE (solvers/pagmo/adapter.hpp).
+find_package(pagmo 2.18 REQUIRED CONFIG)
+add_library(gfo_pagmo_adapter STATIC pagmo/adapter.cpp)
+set_target_properties(gfo_pagmo_adapter PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(gfo_pagmo_adapter PRIVATE cxx_std_20)
+target_compile_options(gfo_pagmo_adapter PRIVATE -Wall -Wextra -ffp-contract=off)
+target_include_directories(gfo_pagmo_adapter PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(gfo_pagmo_adapter PRIVATE Pagmo::pagmo)
+target_sources(gfo_solvers PRIVATE pagmo_solver.cpp)
+target_link_libraries(gfo_solvers PRIVATE gfo_pagmo_adapter)
+# Installed beside libgfo_solvers, which a static build links with it.
+set_property(GLOBAL APPEND PROPERTY GFO_LIBRARIES gfo_pagmo_adapter)

@@ -8,6 +8,7 @@
 #include <gfo/solvers/mc.hpp>
 #include <gfo/solvers/mc_reduce.hpp>
 #include <gfo/solvers/nlopt_solver.hpp>
+#include <gfo/solvers/pagmo_solver.hpp>
 
 namespace gfo {
 
@@ -39,6 +40,20 @@ std::vector<SolverInfo>& registered_solvers() {
       registered<NloptDirect>("nlopt-direct", "nlopt", "GN_DIRECT: dividing rectangles"),
       registered<NloptDirectL>("nlopt-direct-l", "nlopt", "GN_DIRECT_L: locally biased DIRECT"),
       registered<NloptEsch>("nlopt-esch", "nlopt", "GN_ESCH: evolution strategy"),
+      // pagmo2 2.18's algorithms (pagmo_solver.hpp): restarted from new populations when a run
+      // ends by itself; constraints as the Evaluator's penalty.
+      registered<PagmoCmaes>("pagmo-cmaes", "pagmo", "pagmo's CMA-ES (Hansen 2006), restarted"),
+      registered<PagmoXnes>("pagmo-xnes", "pagmo",
+                            "pagmo's exponential natural evolution strategy, restarted"),
+      registered<PagmoSade>("pagmo-sade", "pagmo", "pagmo's self-adaptive DE (jDE/iDE), restarted"),
+      registered<PagmoDe1220>("pagmo-de1220", "pagmo",
+                              "pagmo's DE with self-adapted variant (pDE), restarted"),
+      registered<PagmoPso>("pagmo-pso", "pagmo", "pagmo's particle swarm optimisation"),
+      registered<PagmoGaco>("pagmo-gaco", "pagmo", "pagmo's extended ant colony optimisation"),
+      registered<PagmoSa>("pagmo-sa", "pagmo",
+                          "pagmo's simulated annealing (Corana et al. 1987), restarted"),
+      registered<PagmoAbc>("pagmo-abc", "pagmo", "pagmo's artificial bee colony"),
+      registered<PagmoSga>("pagmo-sga", "pagmo", "pagmo's simple genetic algorithm"),
   };
   return infos;
 }
