@@ -6,6 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libnlopt-cxx-dev libeigen3-dev libbenchmark-dev libgtest-dev libgmock-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
+  libpagmo-dev
   gnuplot-nox
   pybind11-dev python3-dev python3-numpy python3-scipy
 )

@@ -31,8 +31,32 @@ nlopt::algorithm algorithm_of(NloptMethod method) {
       return nlopt::GN_DIRECT_L;
     case NloptMethod::esch:
       return nlopt::GN_ESCH;
+    case NloptMethod::bobyqa:
+      return nlopt::LN_BOBYQA;
+    case NloptMethod::neldermead:
+      return nlopt::LN_NELDERMEAD;
+    case NloptMethod::sbplx:
+      return nlopt::LN_SBPLX;
+    case NloptMethod::cobyla:
+      return nlopt::LN_COBYLA;
+    case NloptMethod::mlsl_lds:
+      return nlopt::G_MLSL_LDS;
   }
   throw std::logic_error("unknown NloptMethod");
+}
+
+nlopt::algorithm algorithm_of(NloptLocal method) {
+  switch (method) {
+    case NloptLocal::bobyqa:
+      return nlopt::LN_BOBYQA;
+    case NloptLocal::neldermead:
+      return nlopt::LN_NELDERMEAD;
+    case NloptLocal::sbplx:
+      return nlopt::LN_SBPLX;
+    case NloptLocal::cobyla:
+      return nlopt::LN_COBYLA;
+  }
+  throw std::logic_error("unknown NloptLocal");
 }
 
 std::string result_name(nlopt::result result) {
@@ -134,15 +158,17 @@ OptionTable<NloptOptions> make_option_table(NloptMethod method) {
   if (NloptOptions(method).has_population()) {
     table
         .option(&NloptOptions::population, "population",
-                "population size (ESCH: parents, with 1.5 times as many offspring); 0 = NLopt's "
-                "default (CRS2: 10(n+1), ISRES: 20(n+1), ESCH: 40)")
+                method == NloptMethod::mlsl_lds
+                    ? "random (low-discrepancy) points per MLSL iteration; 0 = NLopt's default (4)"
+                    : "population size (ESCH: parents, with 1.5 times as many offspring); 0 = "
+                      "NLopt's default (CRS2: 10(n+1), ISRES: 20(n+1), ESCH: 40)")
         .range(0, NloptOptions::kMaxPopulation);
   } else {
     // Not an option of DIRECT, but a field all methods share: refused if set in code.
     table.check([id](const NloptOptions& options) {
       if (options.population != 0)
         refuse_option(id, "population", std::to_string(options.population),
-                      "0: DIRECT has no population");
+                      "0: this method has no population");
     });
   }
   table
@@ -153,6 +179,24 @@ OptionTable<NloptOptions> make_option_table(NloptMethod method) {
       .option(&NloptOptions::ftol_rel, "ftol_rel",
               "stop when a step changes f by less than this fraction; 0 = off")
       .at_least(0.0);
+  const NloptOptions defaults(method);
+  if (defaults.is_local() || method == NloptMethod::mlsl_lds) {
+    table
+        .option(&NloptOptions::xtol_abs, "xtol_abs",
+                "stop a local run when a step changes every x_i by less than this fraction of "
+                "its side of the box; 0 = off")
+        .range(0.0, 1.0);
+    table
+        .option(&NloptOptions::initial_step, "initial_step",
+                "first step of a local run, a fraction of each side of the box; 0 = NLopt's")
+        .range(0.0, 1.0);
+  }
+  if (defaults.is_local())
+    table.option(&NloptOptions::restarts, "restarts",
+                 "restart from a uniform point in the box each time a run converges");
+  if (method == NloptMethod::mlsl_lds)
+    table.option(&NloptOptions::local_method, "local_method", kNloptLocals,
+                 "the local method MLSL runs from its starting points");
   return table;
 }
 
@@ -222,68 +266,103 @@ std::optional<std::string> NloptSolver::precheck(std::size_t dimension) const {
 std::string NloptSolver::minimize(Evaluator& evaluator, std::uint64_t seed) const {
   const std::string id(nlopt_solver_id(options_.method));
   const std::size_t n = evaluator.dimension();
-  const bool with_constraints = options_.method == NloptMethod::isres && evaluator.is_constrained();
+  const bool with_constraints = options_.handles_constraints() && evaluator.is_constrained();
   const std::vector<double> lower(evaluator.lower().begin(), evaluator.lower().end());
   const std::vector<double> upper(evaluator.upper().begin(), evaluator.upper().end());
-
-  nlopt::opt opt(algorithm_of(options_.method), static_cast<unsigned>(n));
-  Run run(evaluator, opt, with_constraints);
-
-  std::vector<double> x(n);
+  const bool local_runs = options_.is_local() || options_.method == NloptMethod::mlsl_lds;
+  // A fraction of each side of the box, for xtol_abs and initial_step.
+  const auto of_box = [&](double fraction) {
+    std::vector<double> values(n);
+    for (std::size_t i = 0; i < n; ++i)
+      values[i] = fraction * (upper[i] - lower[i]);
+    return values;
+  };
   Rng rng(seed);
-  for (std::size_t i = 0; i < n; ++i)
-    x[i] = rng.uniform(lower[i], upper[i]);
+  for (std::uint64_t restart = 0;; ++restart) {
+    nlopt::opt opt(algorithm_of(options_.method), static_cast<unsigned>(n));
+    Run run(evaluator, opt, with_constraints);
 
-  try {
-    opt.set_lower_bounds(lower);
-    opt.set_upper_bounds(upper);
-    opt.set_min_objective(objective, &run);
-    if (with_constraints) {
-      const std::vector<double> tolerances(evaluator.num_constraints(), 0.0);
-      opt.add_inequality_mconstraint(constraints, &run, tolerances);
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i)
+      x[i] = rng.uniform(lower[i], upper[i]);
+
+    try {
+      opt.set_lower_bounds(lower);
+      opt.set_upper_bounds(upper);
+      opt.set_min_objective(objective, &run);
+      if (with_constraints) {
+        const std::vector<double> tolerances(evaluator.num_constraints(), 0.0);
+        opt.add_inequality_mconstraint(constraints, &run, tolerances);
+      }
+      // The budget above INT_MAX cannot be told to NLopt; the Evaluator's cap then decides alone.
+      opt.set_maxeval(evaluator.remaining() <= static_cast<std::uint64_t>(INT_MAX)
+                          ? static_cast<int>(evaluator.remaining())
+                          : 0);
+      // stopval only where NLopt sees the objective itself: on a penalised value it could stop
+      // at an infeasible point that the Evaluator rightly does not count as reaching the target.
+      if (evaluator.rules().target && (with_constraints || !evaluator.is_constrained()))
+        opt.set_stopval(*evaluator.rules().target);
+      if (evaluator.rules().max_wall_seconds) opt.set_maxtime(*evaluator.rules().max_wall_seconds);
+      if (options_.has_population()) opt.set_population(static_cast<unsigned>(options_.population));
+      if (options_.method == NloptMethod::mlsl_lds) {
+        // MLSL runs until the budget; the tolerances are those of its local runs.
+        nlopt::opt local(algorithm_of(options_.local_method), static_cast<unsigned>(n));
+        local.set_xtol_rel(options_.xtol_rel);
+        local.set_ftol_rel(options_.ftol_rel);
+        if (options_.xtol_abs > 0) local.set_xtol_abs(of_box(options_.xtol_abs));
+        if (options_.initial_step > 0) local.set_initial_step(of_box(options_.initial_step));
+        opt.set_local_optimizer(local);
+      } else {
+        opt.set_xtol_rel(options_.xtol_rel);
+        opt.set_ftol_rel(options_.ftol_rel);
+        if (local_runs && options_.xtol_abs > 0) opt.set_xtol_abs(of_box(options_.xtol_abs));
+        if (local_runs && options_.initial_step > 0)
+          opt.set_initial_step(of_box(options_.initial_step));
+      }
+    } catch (const std::exception& error) {
+      throw std::runtime_error(id + ": NLopt refused the settings: " + error.what());
     }
-    // The budget above INT_MAX cannot be told to NLopt; the Evaluator's cap then decides alone.
-    opt.set_maxeval(evaluator.remaining() <= static_cast<std::uint64_t>(INT_MAX)
-                        ? static_cast<int>(evaluator.remaining())
-                        : 0);
-    // stopval only where NLopt sees the objective itself: on a penalised value it could stop at
-    // an infeasible point that the Evaluator rightly does not count as reaching the target.
-    if (evaluator.rules().target && (with_constraints || !evaluator.is_constrained()))
-      opt.set_stopval(*evaluator.rules().target);
-    if (evaluator.rules().max_wall_seconds) opt.set_maxtime(*evaluator.rules().max_wall_seconds);
-    if (options_.has_population()) opt.set_population(static_cast<unsigned>(options_.population));
-    opt.set_xtol_rel(options_.xtol_rel);
-    opt.set_ftol_rel(options_.ftol_rel);
-  } catch (const std::exception& error) {
-    throw std::runtime_error(id + ": NLopt refused the settings: " + error.what());
-  }
 
-  double best_f = 0.0;
-  nlopt::result result = nlopt::FAILURE;
-  // NLopt's engine is thread-local and keeps 32 bits of the seed: fold rather than truncate.
-  nlopt::srand(static_cast<unsigned long>((seed ^ (seed >> 32)) & 0xffffffffULL));
-  try {
-    result = opt.optimize(x, best_f);
-  } catch (const nlopt::roundoff_limited&) {
-    if (run.error) std::rethrow_exception(run.error);
-    throw std::runtime_error(id + ": NLopt stopped on roundoff errors (ROUNDOFF_LIMITED) after " +
-                             std::to_string(evaluator.evaluations()) + " evaluations");
-  } catch (const nlopt::forced_stop&) {
-    if (run.error) std::rethrow_exception(run.error);
-    throw std::runtime_error(id + ": NLopt was stopped (FORCED_STOP) without a recorded cause");
-  } catch (const std::invalid_argument& error) {
-    if (run.error) std::rethrow_exception(run.error);
-    throw std::runtime_error(id + ": NLopt refused its arguments (INVALID_ARGS): " + error.what());
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (const std::exception& error) {
-    if (run.error) std::rethrow_exception(run.error);
-    throw std::runtime_error(id + ": NLopt failed (FAILURE): " + error.what());
+    double best_f = 0.0;
+    nlopt::result result = nlopt::FAILURE;
+    // NLopt's engine is thread-local and keeps 32 bits of the seed: fold rather than truncate.
+    if (restart == 0)
+      nlopt::srand(static_cast<unsigned long>((seed ^ (seed >> 32)) & 0xffffffffULL));
+    try {
+      result = opt.optimize(x, best_f);
+    } catch (const nlopt::roundoff_limited&) {
+      if (run.error) std::rethrow_exception(run.error);
+      // A local method (or MLSL's local run) that can make no more progress: converged.
+      if (!local_runs)
+        throw std::runtime_error(id +
+                                 ": NLopt stopped on roundoff errors (ROUNDOFF_LIMITED) after " +
+                                 std::to_string(evaluator.evaluations()) + " evaluations");
+      result = nlopt::ROUNDOFF_LIMITED;
+    } catch (const nlopt::forced_stop&) {
+      if (run.error) std::rethrow_exception(run.error);
+      throw std::runtime_error(id + ": NLopt was stopped (FORCED_STOP) without a recorded cause");
+    } catch (const std::invalid_argument& error) {
+      if (run.error) std::rethrow_exception(run.error);
+      throw std::runtime_error(id +
+                               ": NLopt refused its arguments (INVALID_ARGS): " + error.what());
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception& error) {
+      if (run.error) std::rethrow_exception(run.error);
+      throw std::runtime_error(id + ": NLopt failed (FAILURE): " + error.what());
+    }
+    if (run.error) std::rethrow_exception(run.error);  // an algorithm that missed force_stop
+    // NLopt's maxtime is the Evaluator's time limit, which the run's termination must show.
+    if (result == nlopt::MAXTIME_REACHED) throw StopRequested{StopReason::time_limit};
+    // MLSL, whose local run gave up on roundoff, starts afresh too (NLopt's engine goes on).
+    const bool again =
+        evaluator.remaining() > 0 && result != nlopt::MAXEVAL_REACHED &&
+        ((options_.is_local() && options_.restarts) ||
+         (options_.method == NloptMethod::mlsl_lds && result == nlopt::ROUNDOFF_LIMITED));
+    if (!again)
+      return "NLopt: " + result_name(result) +
+             (restart > 0 ? " (after " + std::to_string(restart) + " restarts)" : "");
   }
-  if (run.error) std::rethrow_exception(run.error);  // an algorithm that missed force_stop
-  // NLopt's maxtime is the Evaluator's time limit, which the run's termination must show.
-  if (result == nlopt::MAXTIME_REACHED) throw StopRequested{StopReason::time_limit};
-  return "NLopt: " + result_name(result);
 }
 
 }  // namespace gfo

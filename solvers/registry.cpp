@@ -40,6 +40,17 @@ std::vector<SolverInfo>& registered_solvers() {
       registered<NloptDirect>("nlopt-direct", "nlopt", "GN_DIRECT: dividing rectangles"),
       registered<NloptDirectL>("nlopt-direct-l", "nlopt", "GN_DIRECT_L: locally biased DIRECT"),
       registered<NloptEsch>("nlopt-esch", "nlopt", "GN_ESCH: evolution strategy"),
+      registered<NloptMlslLds>(
+          "nlopt-mlsl-lds", "nlopt",
+          "G_MLSL_LDS: multi-level single linkage, Sobol starts, local method"),
+      registered<NloptBobyqa>("nlopt-bobyqa", "nlopt",
+                              "LN_BOBYQA: Powell's quadratic models in a box, restarted"),
+      registered<NloptNelderMead>("nlopt-neldermead", "nlopt",
+                                  "LN_NELDERMEAD: Nelder-Mead simplex, restarted"),
+      registered<NloptSbplx>("nlopt-sbplx", "nlopt",
+                             "LN_SBPLX: Rowan's Subplex (Nelder-Mead on subspaces), restarted"),
+      registered<NloptCobyla>("nlopt-cobyla", "nlopt",
+                              "LN_COBYLA: Powell's linear approximations, constrained, restarted"),
       // pagmo2 2.18's algorithms (pagmo_solver.hpp): restarted from new populations when a run
       // ends by itself; constraints as the Evaluator's penalty.
       registered<PagmoCmaes>("pagmo-cmaes", "pagmo", "pagmo's CMA-ES (Hansen 2006), restarted"),
