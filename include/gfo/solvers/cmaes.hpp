@@ -51,7 +51,11 @@
 //                  is below `tol_hist_fun` (needs that many generations);
 //   TolFun         the range of this generation's values and of those best values (as many as
 //                  there are) is below `tol_fun`;
-//   TolX           sigma sqrt(C_jj) and sigma |p_c,j| are below `tol_x` * sigma0 for every j;
+//   TolX           sigma sqrt(C_jj) and sigma |p_c,j| are below `tol_x` * sigma0 for every j
+//                  (default 1e-15, not Hansen 2009's 1e-12: in these scaled units 1e-12 sigma0
+//                  is 2e-11 on ackley-10's box [-32.768, 32.768], where every run then stopped
+//                  at f ~ 2.5e-11; with 1e-15 the runs go on to f ~ 1e-13, the double precision
+//                  limit of Ackley's cancelling terms, and end by TolFun or NoEffectCoord);
 //   NoEffectAxis   adding 0.1 sigma sqrt(d_i) b_i (i = generation mod n) leaves m unchanged;
 //   NoEffectCoord  adding 0.2 sigma sqrt(C_jj) leaves m_j unchanged for some j;
 //   ConditionCov   the condition number of C exceeds `max_condition` (or an eigenvalue is not
@@ -80,7 +84,8 @@
 // Measured with the defaults (`gfobench solve --budget 100000 --seed S`, S = 1..11, median best):
 // robot-apr20-case1..3 1.8e-12, 1.2e-12, 1.5e-12 N (every trial below 1e-10 N); case 4
 // 46.0930594 N, the best known value (10 of 11 trials within 2e-14 N of it); rosenbrock-10
-// 1.1e-15, ackley-10 2.8e-11 (TolX ends each run there), rastrigin-10 0.99 (3 of 11 below 1e-8:
+// 1.1e-15, ackley-10 2.8e-11 (with tol_x 1e-12; 1e-13 with the default 1e-15, seeds 1-5),
+// rastrigin-10 0.99 (3 of 11 below 1e-8:
 // BIPOP's large regime has only half of 1e5 evaluations; with restarts = ipop 1.0e-14, 9 of 11).
 // sigma0 = 0.2 and 0.5 gave the same medians on cases 1 and 4 (with 0.2 one case-1 trial ended
 // at 94 N: its first run crept for 52000 evaluations into a poor local minimum).
@@ -111,7 +116,7 @@ struct CmaesOptions {
   long long max_restarts = -1;       // restarts after the first run; -1: until the budget ends
   double tol_fun = 1e-12;            // TolFun: range of recent values (absolute)
   double tol_hist_fun = 1e-12;       // TolHistFun: range of recent best values (absolute)
-  double tol_x = 1e-12;              // TolX: standard deviations, relative to sigma0
+  double tol_x = 1e-15;              // TolX: standard deviations, relative to sigma0
   double tol_up_sigma = 1e20;        // TolUpSigma: growth of sigma / sigma0 over sqrt(max eig C)
   double max_condition = 1e14;       // ConditionCov: largest condition number of C
   double lazy_gap = 2.0;             // eigendecomposition every max(1, lazy_gap / (n (c1 + cmu)))
