@@ -13,6 +13,7 @@
 
 #include <gfo/common/files.hpp>
 #include <gfo/common/parameters.hpp>
+#include <gfo/solvers/registry.hpp>
 
 extern char** environ;
 
@@ -91,6 +92,79 @@ std::string gnuplot_string(std::string_view text) {
 
 std::string gnuplot_number(double value) {
   return std::isfinite(value) ? format_real(value) : "NaN";
+}
+
+namespace {
+
+// Twelve colours that stay apart on white and for the common colour-vision deficiencies
+// (Okabe and Ito's eight without yellow, then Tableau's brown, pink, olive and grey).
+constexpr const char* kPalette[kSolverColours] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                                  "#56B4E9", "#E69F00", "#000000", "#8C564B",
+                                                  "#E377C2", "#7F7F00", "#7F7F7F", "#17BECF"};
+constexpr std::size_t kStyles = kSolverColours * kSolverDashes;
+
+SeriesStyle style_of_slot(std::size_t slot) {
+  slot %= kStyles;
+  return {kPalette[slot % kSolverColours], static_cast<int>(slot / kSolverColours) + 1};
+}
+
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const char c : text) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  return hash;
+}
+
+// The registry's solvers in order: slots 0 .. n - 1 (shared by every report of this program).
+std::size_t registered_slots() {
+  return std::min(solver_infos().size(), kStyles);
+}
+
+std::size_t preferred_slot(std::string_view label) {
+  const auto& infos = solver_infos();
+  for (std::size_t i = 0; i < infos.size() && i < kStyles; ++i)
+    if (infos[i].id == label) return i;
+  const std::size_t taken = registered_slots();
+  const std::size_t free = kStyles - taken;
+  if (free == 0) return static_cast<std::size_t>(fnv1a(label) % kStyles);
+  return taken + static_cast<std::size_t>(fnv1a(label) % free);
+}
+
+}  // namespace
+
+SeriesStyle solver_style(std::string_view label) {
+  return style_of_slot(preferred_slot(label));
+}
+
+std::vector<SeriesStyle> solver_styles(const std::vector<std::string>& labels) {
+  std::vector<SeriesStyle> styles;
+  std::vector<bool> used(kStyles, false);
+  // Registered ids first keep their own slots, so that another label never pushes them away.
+  std::vector<std::size_t> slots(labels.size(), kStyles);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const std::size_t slot = preferred_slot(labels[i]);
+    if (slot < registered_slots() && !used[slot]) {
+      slots[i] = slot;
+      used[slot] = true;
+    }
+  }
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (slots[i] != kStyles) continue;
+    std::size_t slot = preferred_slot(labels[i]);
+    for (std::size_t tries = 0; used[slot] && tries < kStyles; ++tries)
+      slot = (slot + 1) % kStyles;
+    slots[i] = slot;
+    used[slot] = true;
+  }
+  for (const std::size_t slot : slots)
+    styles.push_back(style_of_slot(slot));
+  return styles;
+}
+
+std::string gnuplot_style(const SeriesStyle& style) {
+  return " lc rgb '" + style.colour + "' dt " + std::to_string(style.dash);
 }
 
 }  // namespace gfo::report

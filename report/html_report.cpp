@@ -86,6 +86,7 @@ struct Layout {
   std::vector<std::string> problems;
   std::vector<std::string> solvers;
   std::map<std::pair<std::string, std::string>, Trials> trials;
+  std::map<std::string, std::string> styles;  // label -> gnuplot_style, the same in every plot
 };
 
 Layout layout_of(const campaign::ResultSet& results) {
@@ -93,6 +94,9 @@ Layout layout_of(const campaign::ResultSet& results) {
   layout.analysis = campaign::analyze(results);
   layout.problems = layout.analysis.problems;
   layout.solvers = layout.analysis.solvers;
+  const std::vector<SeriesStyle> styles = solver_styles(layout.solvers);
+  for (std::size_t i = 0; i < layout.solvers.size(); ++i)
+    layout.styles[layout.solvers[i]] = gnuplot_style(styles[i]);
   for (const auto& group : layout.analysis.groups)
     layout.trials[{group.problem, group.solver}] = group.trials;
   return layout;
@@ -161,7 +165,7 @@ std::string convergence_plot(Plotter& plotter, const Layout& layout, const std::
   if (all_positive) script += "set logscale y\n";
   std::string plots;
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    const std::string color = " lc " + std::to_string(i + 1);
+    const std::string& color = layout.styles.at(labels[i]);
     plots += (plots.empty() ? "" : ", ") + std::string("datafile index ") + std::to_string(i) +
              " using 1:2:4 with filledcurves fs transparent solid 0.15 noborder" + color +
              " notitle, datafile index " + std::to_string(i) + " using 1:3 with lines lw 2" +
@@ -211,7 +215,7 @@ std::string ecdf_plot(Plotter& plotter, const Layout& layout,
       gnuplot_string(title) + "\nplot ";
   for (std::size_t i = 0; i < labels.size(); ++i)
     script += (i ? ", " : "") + std::string("datafile index ") + std::to_string(i) +
-              " using 1:2 with steps lw 2 lc " + std::to_string(i + 1) + " title " +
+              " using 1:2 with steps lw 2" + layout.styles.at(labels[i]) + " title " +
               gnuplot_string(labels[i]);
   return plotter.plot(name, data.str(), script + "\n");
 }
@@ -377,7 +381,7 @@ std::string landscape_plot(Plotter& plotter, const Problem& problem, const Layou
       "set surface\nplot datafile index 0 using 1:2:3 with image notitle, " +
       gnuplot_string(name + "-contours.tmp") + " with lines lc rgb '#404040' lw 0.6 notitle";
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    const std::string color = " lc " + std::to_string(i + 1);
+    const std::string& color = layout.styles.at(labels[i]);
     script += ", datafile index " + std::to_string(1 + 2 * i) + " using 1:2 with points pt 7 ps " +
               (sampled[i] ? "0.35" : "1.0") + color + " title " +
               gnuplot_string(labels[i] + (sampled[i] ? " (sampled)" : " (best points)"));
@@ -472,6 +476,7 @@ table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
 td, th { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; }
 th { background: #f3f3f3; } td:first-child, th:first-child { text-align: left; }
 td.name { white-space: nowrap; } td.text { text-align: left; }
+div.scroll { overflow-x: auto; max-width: 100%; }
 figure { display: inline-block; margin: 0.5em; } img { max-width: 100%; }
 figcaption { font-size: 0.85em; color: #555; } .note { color: #8a5a00; }
 code { background: #f3f3f3; padding: 0 0.2em; }
@@ -615,6 +620,22 @@ ReportOutput write_report(const campaign::ResultSet& results, const ReportOption
   for (const auto& note : output.notes)
     notes += "<li>" + html(note) + "</li>\n";
   if (!notes.empty()) body += "<h2>Notes</h2>\n<ul class=\"note\">" + notes + "</ul>\n";
+
+  // Every table in a box of its own that scrolls sideways when the table is wider than the page.
+  std::string boxed;
+  for (std::size_t at = 0;;) {
+    const std::size_t open = body.find("<table", at);
+    if (open == std::string::npos) {
+      boxed += body.substr(at);
+      break;
+    }
+    const std::size_t close = body.find("</table>", open);
+    const std::size_t end = close == std::string::npos ? body.size() : close + 8;
+    boxed += body.substr(at, open - at) + "<div class=\"scroll\">" + body.substr(open, end - open) +
+             "</div>";
+    at = end;
+  }
+  body = std::move(boxed);
 
   const std::string page =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"

@@ -71,6 +71,10 @@ struct Run {
   bool with_constraints;  // ISRES on a constrained problem: raw f, g through the mconstraint
   std::exception_ptr error;
   std::vector<double> point;  // the point NLopt passed, clamped to the box
+  // Local methods: a point with a NaN coordinate (COBYLA's linear models break down on +inf
+  // values) ends the local run, which then restarts, rather than the trial.
+  bool stop_on_nan = false;
+  bool stopped_on_nan = false;
 
   // The last point evaluated with its constraints; each half is handed out once, so a point
   // NLopt asks for again (and counts again) is charged again.
@@ -109,6 +113,15 @@ struct Run {
     cached_g_unread = for_objective;
   }
 
+  // True (and NLopt stopped) for a NaN point when stop_on_nan is set.
+  bool stopped_at_nan(const double* x) {
+    if (!stop_on_nan || std::none_of(x, x + point.size(), [](double v) { return std::isnan(v); }))
+      return false;
+    stopped_on_nan = true;
+    opt.force_stop();
+    return true;
+  }
+
   void stop_with_current_exception() {
     error = std::current_exception();
     opt.force_stop();
@@ -117,7 +130,8 @@ struct Run {
 
 double objective(unsigned /*n*/, const double* x, double* /*gradient*/, void* data) {
   Run& run = *static_cast<Run*>(data);
-  if (run.error) return kHarmless;  // stopping: evaluate nothing more
+  if (run.error || run.stopped_on_nan) return kHarmless;  // stopping: evaluate nothing more
+  if (run.stopped_at_nan(x)) return kHarmless;
   try {
     run.clamp(x);
     if (!run.with_constraints) return run.evaluator(run.point);
@@ -133,7 +147,7 @@ void constraints(unsigned m, double* g, unsigned /*n*/, const double* x, double*
                  void* data) {
   Run& run = *static_cast<Run*>(data);
   std::fill(g, g + m, kHarmless);
-  if (run.error) return;
+  if (run.error || run.stopped_on_nan || run.stopped_at_nan(x)) return;
   try {
     run.clamp(x);
     run.evaluate_with_constraints(false);
@@ -281,6 +295,7 @@ std::string NloptSolver::minimize(Evaluator& evaluator, std::uint64_t seed) cons
   for (std::uint64_t restart = 0;; ++restart) {
     nlopt::opt opt(algorithm_of(options_.method), static_cast<unsigned>(n));
     Run run(evaluator, opt, with_constraints);
+    run.stop_on_nan = local_runs;
 
     std::vector<double> x(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -340,7 +355,9 @@ std::string NloptSolver::minimize(Evaluator& evaluator, std::uint64_t seed) cons
       result = nlopt::ROUNDOFF_LIMITED;
     } catch (const nlopt::forced_stop&) {
       if (run.error) std::rethrow_exception(run.error);
-      throw std::runtime_error(id + ": NLopt was stopped (FORCED_STOP) without a recorded cause");
+      if (!run.stopped_on_nan)
+        throw std::runtime_error(id + ": NLopt was stopped (FORCED_STOP) without a recorded cause");
+      result = nlopt::FORCED_STOP;
     } catch (const std::invalid_argument& error) {
       if (run.error) std::rethrow_exception(run.error);
       throw std::runtime_error(id +

@@ -78,6 +78,57 @@ TEST_P(SolverContract, TinyBudgetsEndCleanly) {
   }
 }
 
+TEST_P(SolverContract, SpendsExactlyTheBudgetAndNoMore) {
+  // 777 is no multiple of any population: a run that would overshoot stops at the budget.
+  const RunResult result = run(GetParam(), "rastrigin-4", 777, 8);
+  EXPECT_LE(result.evaluations, 777u);
+  if (result.termination != Termination::converged) {
+    EXPECT_EQ(result.termination, Termination::budget_exhausted) << result.message;
+    EXPECT_EQ(result.evaluations, 777u);
+  }
+  ASSERT_FALSE(result.trace.empty());
+  EXPECT_LE(result.trace.back().evaluation, result.evaluations);
+}
+
+TEST_P(SolverContract, KeepsEveryPointInAnUnevenBox) {
+  // Sides of very different widths, none centred on 0; the Evaluator refuses (as a failure) a
+  // point outside, and every recorded point is checked here as well.
+  Problem problem;
+  problem.id = "uneven-box";
+  problem.variables = plain_variables(3);
+  problem.lower = {-1.0, 2.0, 10.0};
+  problem.upper = {3.0, 2.5, 1000.0};
+  problem.objective = [](std::span<const double> x) {
+    return (x[0] - 2.9) * (x[0] - 2.9) + (x[1] - 2.0) * (x[1] - 2.0) + (x[2] - 500.0) * 1e-3;
+  };
+  const auto solver = make_solver(GetParam());
+  RunOptions options;
+  options.budget = 3000;
+  options.seed = 4;
+  options.record_points = 3000;
+  const RunResult result = solve(problem, *solver, options);
+  EXPECT_NE(result.termination, Termination::failed) << result.message;
+  for (const auto& x : result.sampled_points)
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_GE(x[i], problem.lower[i]);
+      EXPECT_LE(x[i], problem.upper[i]);
+    }
+}
+
+TEST_P(SolverContract, RunsOnAConstrainedProblemAndReportsAFeasibleBest) {
+  // The tension/compression spring (four constraints): whether a solver takes the constraints
+  // or sees the Evaluator's penalty, the best it reports is feasible.
+  const Problem problem = make_problem("tension-compression-spring");
+  const RunResult result = run(GetParam(), "tension-compression-spring", 5000, 6);
+  EXPECT_NE(result.termination, Termination::failed) << result.message;
+  if (!result.best_x.empty()) {
+    std::vector<double> g(problem.num_constraints);
+    problem.constraints(result.best_x, g);
+    for (const double gi : g)
+      EXPECT_LE(gi, 0.0);
+  }
+}
+
 TEST_P(SolverContract, FindsTheOptimumOfEasyProblems) {
   // Literature minima: sphere 0; Branin 0.397887 (Dixon and Szego 1978).
   for (const auto& [problem, optimum] :

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace gfo::report {
 
@@ -25,5 +26,29 @@ std::string gnuplot_string(std::string_view text);
 
 // A number as gnuplot data: shortest round-trip text, "NaN" for anything not finite.
 std::string gnuplot_number(double value);
+
+// How a solver's series looks in every plot of every report: a colour of a fixed palette of
+// kSolverColours and a gnuplot dash type of kSolverDashes, kSolverColours * kSolverDashes
+// styles in all. The solvers of the registry take the styles in registry order (the k-th solver
+// colour k mod kSolverColours, dash k / kSolverColours + 1), so all registered solvers differ
+// and keep their style across reports; any other label (a solver run with other options under
+// its own label, "ga-box") takes a style after them chosen by a stable hash (FNV-1a) of the
+// label. solver_styles resolves the rare collision among a report's labels deterministically:
+// the later label, in the order given, takes the next free style.
+inline constexpr std::size_t kSolverColours = 12;
+inline constexpr std::size_t kSolverDashes = 4;
+
+struct SeriesStyle {
+  std::string colour;  // "#rrggbb"
+  int dash = 1;        // gnuplot's dt: 1 solid, 2 dashed, 3 dotted, 4 dash-dotted
+  bool operator==(const SeriesStyle&) const = default;
+};
+
+// The style of `label` alone (its preferred style).
+SeriesStyle solver_style(std::string_view label);
+// Distinct styles for distinct labels (as long as there are no more than all styles).
+std::vector<SeriesStyle> solver_styles(const std::vector<std::string>& labels);
+// " lc rgb '#rrggbb' dt N": the style as gnuplot plot options.
+std::string gnuplot_style(const SeriesStyle& style);
 
 }  // namespace gfo::report
