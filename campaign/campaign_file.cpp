@@ -373,6 +373,7 @@ CampaignSpec default_campaign() {
   for (int c = 1; c <= 4; ++c)
     spec.problems.push_back("robot-apr20-case" + std::to_string(c));
   for (const auto& info : solver_infos()) {
+    if (!info.in_default_campaign) continue;  // the weaker peers (solvers/registry.cpp)
     spec.solvers.push_back({info.id, info.id, {}});
     // Beside the ga, the paper's own coding of the design variables (see solvers/ga.hpp).
     if (info.id == "ga") spec.solvers.push_back({"ga-box", "ga", {{"frame", "box"}}});

@@ -182,8 +182,12 @@ TEST(DefaultCampaign, PrintsAsAFileThatReadsBackToTheSameCampaign) {
 TEST(DefaultCampaign, RobotCasesEverySolverAndThePublishedValues) {
   const CampaignSpec spec = default_campaign();
   EXPECT_EQ(spec.problems.size(), 4u);
-  // Every registered solver with its defaults, and the ga in the paper's box frame.
-  EXPECT_EQ(spec.solvers.size(), solver_infos().size() + 1);
+  // Every registered solver of the default campaign with its defaults, and the ga in the
+  // paper's box frame.
+  const auto in_default =
+      std::count_if(solver_infos().begin(), solver_infos().end(),
+                    [](const SolverInfo& info) { return info.in_default_campaign; });
+  EXPECT_EQ(spec.solvers.size(), static_cast<std::size_t>(in_default) + 1);
   const auto box = std::find_if(spec.solvers.begin(), spec.solvers.end(),
                                 [](const SolverEntry& entry) { return entry.label == "ga-box"; });
   ASSERT_NE(box, spec.solvers.end());

@@ -25,6 +25,8 @@ struct SolverInfo {
   std::function<std::unique_ptr<Solver>(const ParameterMap& options)> make;
   // The options it takes: name, default, rule, meaning.
   std::function<std::vector<OptionDoc>()> options;
+  // Whether the built-in default campaign runs it (campaign_file.hpp's default_campaign).
+  bool in_default_campaign = true;
 };
 
 // The entry of a solver S whose options are described by S::Options::table() (options.hpp):
