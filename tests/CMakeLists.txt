@@ -41,7 +41,10 @@ add_dependencies(test_report_compare gfobench)
 # rot; Google Benchmark 1.7 takes the minimum time as plain seconds ("0.001s" came with 1.8).
 if(TARGET problem_benchmark)
   add_test(NAME problem_benchmark_smoke COMMAND problem_benchmark --benchmark_min_time=0.001)
-  add_test(NAME solver_benchmark_smoke COMMAND solver_benchmark --benchmark_min_time=0.001)
+  # Without the three whose linear algebra grows as n^3 per step, whose one 40-D run takes
+  # 10-70 s (BOBYQA, COBYLA, MLSL around BOBYQA); at 10-D they run.
+  add_test(NAME solver_benchmark_smoke COMMAND solver_benchmark --benchmark_min_time=0.001
+    "--benchmark_filter=-overhead/(nlopt-bobyqa|nlopt-cobyla|nlopt-mlsl-lds)/sphere-40")
 endif()
 gfo_test(test_campaign campaign/analysis_test.cpp campaign/campaign_file_test.cpp campaign/results_test.cpp campaign/runner_test.cpp campaign/statistics_test.cpp campaign/journal_test.cpp)
 target_link_libraries(test_campaign PRIVATE gfobench::campaign)
