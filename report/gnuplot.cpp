@@ -96,11 +96,11 @@ std::string gnuplot_number(double value) {
 
 namespace {
 
-// Twelve colours that stay apart on white and for the common colour-vision deficiencies
-// (Okabe and Ito's eight without yellow, then Tableau's brown, pink, olive and grey).
+// Twelve colours that stay apart on white: Okabe and Ito's eight without yellow (told apart
+// also with the common colour-vision deficiencies), then brown, purple, olive and red.
 constexpr const char* kPalette[kSolverColours] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                                   "#56B4E9", "#E69F00", "#000000", "#8C564B",
-                                                  "#E377C2", "#7F7F00", "#7F7F7F", "#17BECF"};
+                                                  "#9467BD", "#7F7F00", "#7F7F7F", "#E41A1C"};
 constexpr std::size_t kStyles = kSolverColours * kSolverDashes;
 
 SeriesStyle style_of_slot(std::size_t slot) {

@@ -174,7 +174,7 @@ std::string convergence_plot(Plotter& plotter, const Layout& layout, const std::
   if (const auto robot_case = robot_apr20_case_of(problem)) {
     const double published = robot_apr20_table2_fav(*robot_case);
     if (std::isfinite(published))
-      plots += ", " + gnuplot_number(published) + " with lines dt 2 lw 2 lc rgb 'black' title " +
+      plots += ", " + gnuplot_number(published) + " with lines dt 2 lw 3 lc rgb '#8B0000' title " +
                gnuplot_string("paper, Table 2: fav = " + format_real(published) + " N");
   }
   script += "plot " + plots + "\n";
