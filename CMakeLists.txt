@@ -29,6 +29,19 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tomlplusplus 3.3 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Scale-out over MPI (gfobench run under mpirun or srun; campaign/mpi_runner.cpp), built when
+# MPI's C API is found; without it gfobench runs campaigns in one process.
+option(GFO_WITH_MPI "Run campaigns across MPI ranks when an MPI implementation is found" ON)
+set(GFO_MPI OFF)
+if(GFO_WITH_MPI)
+  enable_language(C)  # FindMPI checks its C API with the C compiler
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(GFO_MPI ON)
+  endif()
+endif()
+message(STATUS "gfobench: MPI scale-out ${GFO_MPI}")
+
 include(cmake/gfo_library.cmake)
 
 add_subdirectory(common)

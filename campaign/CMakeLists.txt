@@ -12,6 +12,12 @@ gfo_library(campaign
 target_link_libraries(gfo_campaign PUBLIC gfo_problems gfo_solvers nlohmann_json::nlohmann_json
   tomlplusplus::tomlplusplus Threads::Threads ${CMAKE_DL_LIBS})
 target_link_libraries(gfo_campaign PRIVATE Eigen3::Eigen CLI11::CLI11)
+# The MPI runner, only where MPI is found (GFO_MPI, top-level CMakeLists.txt).
+if(GFO_MPI)
+  target_sources(gfo_campaign PRIVATE mpi_runner.cpp)
+  target_link_libraries(gfo_campaign PRIVATE MPI::MPI_C)
+  target_compile_definitions(gfo_campaign PUBLIC GFO_HAVE_MPI=1)
+endif()
 
 # The flags results.json records: CMake's for this build type plus those of gfobench's own
 # targets (-march=native among them).

@@ -4,6 +4,7 @@
 #include <link.h>
 #include <nlopt.h>
 #include <sys/utsname.h>
+#include <unistd.h>
 
 #include <toml++/toml.h>
 #include <CLI/Version.hpp>
@@ -14,7 +15,9 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -105,8 +108,64 @@ std::string executable_fingerprint() {
   return text;
 }
 
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return "unknown";
+  return name;
+}
+
+nlohmann::json host_description() {
+  nlohmann::json host;
+  host["host"] = host_name();
+  host["cpu_model"] = field_of("/proc/cpuinfo", "model name", ':');
+  host["cores"] = std::thread::hardware_concurrency();
+  const std::string memory = field_of("/proc/meminfo", "MemTotal", ':');  // "25000000 kB"
+  try {
+    host["memory_bytes"] = std::stoull(memory) * 1024ULL;
+  } catch (const std::exception&) {
+    host["memory_bytes"] = nullptr;
+  }
+  host["os"] = field_of("/etc/os-release", "PRETTY_NAME", '=');
+  utsname names{};
+  host["kernel"] = uname(&names) == 0 ? std::string(names.release) : "unknown";
+  return host;
+}
+
+std::optional<std::string> mixed_machines_warning(const ResultSet& results) {
+  std::map<std::string, std::string> machine_of_host;  // host -> "CPU model, N cores"
+  for (const auto& description : results.machines) {
+    if (!description.is_object() || !description.contains("host") ||
+        !description.at("host").is_string())
+      continue;
+    const auto cpu = description.value("cpu_model", nlohmann::json("unknown CPU"));
+    const auto cores = description.value("cores", nlohmann::json("?"));
+    machine_of_host[description.at("host").get<std::string>()] =
+        (cpu.is_string() ? cpu.get<std::string>() : cpu.dump()) + ", " +
+        (cores.is_string() ? cores.get<std::string>() : cores.dump()) + " cores";
+  }
+  std::map<std::string, std::set<std::string>> hosts_of_machine;
+  for (const auto& trial : results.trials) {
+    if (!trial.host) continue;
+    const auto found = machine_of_host.find(*trial.host);
+    hosts_of_machine[found != machine_of_host.end() ? found->second
+                                                    : "undescribed host " + *trial.host]
+        .insert(*trial.host);
+  }
+  if (hosts_of_machine.size() < 2) return std::nullopt;
+  std::string list;
+  for (const auto& [machine, hosts] : hosts_of_machine) {
+    std::string names;
+    for (const auto& host : hosts)
+      names += (names.empty() ? "" : ", ") + host;
+    list += (list.empty() ? "" : "; ") + machine + " (" + names + ")";
+  }
+  return "its trials ran on " + std::to_string(hosts_of_machine.size()) +
+         " different machines: " + list + "; their timings are not comparable";
+}
+
 nlohmann::json machine_info() {
   nlohmann::json machine;
+  machine["host"] = host_name();
   machine["cpu_model"] = field_of("/proc/cpuinfo", "model name", ':');
   machine["executable_fingerprint"] = executable_fingerprint();
   machine["cores"] = std::thread::hardware_concurrency();

@@ -32,6 +32,8 @@ nlohmann::json to_json(const Trial& trial) {
                     {"evaluations", hit.evaluations ? nlohmann::json(*hit.evaluations)
                                                     : nlohmann::json(nullptr)}});
   json["evaluations_to_target"] = hits;
+  if (trial.host) json["host"] = *trial.host;
+  if (trial.rank) json["rank"] = *trial.rank;
   return json;
 }
 
@@ -52,6 +54,8 @@ Trial trial_from_json(const nlohmann::json& json) {
         parsed.evaluations = hit.at("evaluations").get<std::uint64_t>();
       trial.evaluations_to_target.push_back(parsed);
     }
+    if (json.contains("host")) trial.host = json.at("host").get<std::string>();
+    if (json.contains("rank")) trial.rank = json.at("rank").get<int>();
   } catch (const nlohmann::json::exception& error) {
     throw std::invalid_argument(describe_json_error(error));
   }
@@ -62,10 +66,12 @@ nlohmann::json to_json(const ResultSet& results) {
   nlohmann::json trials = nlohmann::json::array();
   for (const auto& trial : results.trials)
     trials.push_back(to_json(trial));
-  return {{"format", std::string(kResultsFormat)},
-          {"machine", results.machine},
-          {"campaign", to_json(results.campaign)},
-          {"trials", trials}};
+  nlohmann::json json = {{"format", std::string(kResultsFormat)},
+                         {"machine", results.machine},
+                         {"campaign", to_json(results.campaign)},
+                         {"trials", trials}};
+  if (!results.machines.empty()) json["machines"] = results.machines;
+  return json;
 }
 
 ResultSet result_set_from_json(const nlohmann::json& json, const std::string& source) {
@@ -81,6 +87,12 @@ ResultSet result_set_from_json(const nlohmann::json& json, const std::string& so
                "\"; this gfobench reads \"" + std::string(kResultsFormat) + "\"");
   ResultSet results;
   results.machine = json.value("machine", nlohmann::json::object());
+  if (json.contains("machines")) {
+    if (!json.at("machines").is_array())
+      throw fail("\"machines\" must be a list of host descriptions");
+    for (const auto& machine : json.at("machines"))
+      results.machines.push_back(machine);
+  }
   if (!json.contains("campaign")) throw fail("no \"campaign\" object");
   try {
     results.campaign = campaign_from_json(json.at("campaign"));
@@ -123,6 +135,8 @@ void save_results_atomically(const ResultSet& results, const std::filesystem::pa
   // baseline's diff in git shows which trials changed.
   std::string text = "{\n\"format\": " + nlohmann::json(kResultsFormat).dump() + ",\n";
   text += "\"machine\": " + results.machine.dump(1) + ",\n";
+  if (!results.machines.empty())
+    text += "\"machines\": " + nlohmann::json(results.machines).dump(1) + ",\n";
   text += "\"campaign\": " + to_json(results.campaign).dump(1) + ",\n\"trials\": [";
   for (std::size_t i = 0; i < results.trials.size(); ++i)
     text += (i == 0 ? "\n" : ",\n") + to_json(results.trials[i]).dump();

@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -144,6 +145,7 @@ void append_line(int fd, const std::string& line, const std::filesystem::path& p
 
 struct JournalContents {
   std::vector<Trial> trials;
+  std::vector<nlohmann::json> machines;  // the {"machine": ...} lines' descriptions
   bool has_header = false;
 };
 
@@ -204,6 +206,10 @@ JournalContents read_journal(const std::filesystem::path& path, const nlohmann::
       contents.has_header = true;
       continue;
     }
+    if (json.is_object() && json.size() == 1 && json.contains("machine")) {
+      contents.machines.push_back(json.at("machine"));
+      continue;
+    }
     try {
       contents.trials.push_back(trial_from_json(json));
     } catch (const std::exception& error) {
@@ -245,15 +251,7 @@ Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& 
 
 }  // namespace
 
-std::string trial_identity(const std::string& problem, const std::string& label,
-                           std::uint64_t repetition, std::uint64_t seed) {
-  return problem + '\n' + label + '\n' + std::to_string(repetition) + '\n' + std::to_string(seed);
-}
-
-CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-
+std::vector<std::unique_ptr<Solver>> build_checked_solvers(CampaignSpec& spec) {
   // Build everything first, and check every pair, so that a bad campaign fails before any trial.
   std::vector<std::size_t> dimensions;
   for (const auto& id : spec.problems)
@@ -271,9 +269,28 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
                                     ": " + *refused);
   if (spec.trial_count() == 0)
     throw std::invalid_argument("campaign '" + spec.name + "' has no trials");
+  return solvers;
+}
+
+Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& solver,
+                std::size_t trial_index) {
+  const TrialKey key = trial_key(spec, trial_index);
+  return run_trial(spec, problem, solver, key.solver_index, spec.repetitions[key.repetition_index]);
+}
+
+std::string trial_identity(const std::string& problem, const std::string& label,
+                           std::uint64_t repetition, std::uint64_t seed) {
+  return problem + '\n' + label + '\n' + std::to_string(repetition) + '\n' + std::to_string(seed);
+}
+
+CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+
+  std::vector<std::unique_ptr<Solver>> solvers = build_checked_solvers(spec);
   const unsigned jobs =
       options.jobs != 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-  spec.jobs = jobs;
+  spec.jobs = jobs + static_cast<unsigned>(options.run_remote ? options.remote_slots : 0);
 
   CampaignRun outcome;
   outcome.total = spec.trial_count();
@@ -320,6 +337,15 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
     throw std::runtime_error(outcome.journal.string() + ": cannot be opened for appending (" +
                              errno_text(errno) + ")");
   if (!journal.has_header) append_line(journal_file->get(), header.dump() + "\n", outcome.journal);
+  const std::string host = host_name();
+  std::vector<nlohmann::json> machines = journal.machines;
+  for (const auto& machine :
+       options.machines.empty() ? std::vector{host_description()} : options.machines) {
+    if (std::find(machines.begin(), machines.end(), machine) != machines.end()) continue;
+    append_line(journal_file->get(), nlohmann::json{{"machine", machine}}.dump() + "\n",
+                outcome.journal);
+    machines.push_back(machine);
+  }
 
   std::mutex mutex;  // guards done, the journal, the counters and progress
   std::size_t finished = outcome.resumed;
@@ -329,7 +355,8 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   if (options.progress) options.progress({finished, outcome.total, outcome.resumed, 0.0, nullptr});
 
-  auto worker = [&] {
+  // remote_slot: nullopt for a thread of this process, else the slot handed to run_remote.
+  auto worker = [&](std::optional<std::size_t> remote_slot) {
     std::vector<std::optional<Problem>> problems(spec.problems.size());  // one copy per thread
     try {
       while (!stopping.load() && !(options.stop != nullptr && options.stop->load())) {
@@ -337,10 +364,17 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
         if (slot >= pending.size()) break;
         const std::size_t index = pending[slot];
         const TrialKey key = trial_key(spec, index);
-        auto& problem = problems[key.problem_index];
-        if (!problem) problem = make_problem(spec.problems[key.problem_index]);
-        Trial trial = run_trial(spec, *problem, *solvers[key.solver_index], key.solver_index,
-                                spec.repetitions[key.repetition_index]);
+        Trial trial;
+        if (remote_slot) {
+          trial = options.run_remote(*remote_slot, index);
+        } else {
+          auto& problem = problems[key.problem_index];
+          if (!problem) problem = make_problem(spec.problems[key.problem_index]);
+          trial = run_trial(spec, *problem, *solvers[key.solver_index], key.solver_index,
+                            spec.repetitions[key.repetition_index]);
+          trial.host = host;
+          trial.rank = options.rank;
+        }
         const std::string line = to_json(trial).dump() + "\n";
         std::lock_guard guard(mutex);
         append_line(journal_file->get(), line, outcome.journal);
@@ -362,13 +396,17 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
   const std::size_t thread_count =
       std::min<std::size_t>(jobs, std::max<std::size_t>(1, pending.size()));
   for (std::size_t t = 0; t < thread_count; ++t)
-    threads.emplace_back(worker);
+    threads.emplace_back(worker, std::nullopt);
+  if (options.run_remote)
+    for (std::size_t slot = 0; slot < std::min(options.remote_slots, pending.size()); ++slot)
+      threads.emplace_back(worker, slot);
   for (auto& thread : threads)
     thread.join();
   journal_file.reset();
   if (failure) std::rethrow_exception(failure);
 
   outcome.results.campaign = spec;
+  outcome.results.machines = machines;
   for (auto& trial : done)
     if (trial) outcome.results.trials.push_back(std::move(*trial));
   // A stop asked for while the last trials ran is honoured too: the results are not written.

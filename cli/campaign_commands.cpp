@@ -8,12 +8,17 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include <gfo/campaign/campaign_file.hpp>
 #include <gfo/campaign/runner.hpp>
 #include <gfo/campaign/summary.hpp>
 #include <gfo/common/text_table.hpp>
 #include "cli/commands.hpp"
+#if GFO_HAVE_MPI
+#include <gfo/campaign/mpi_runner.hpp>
+#endif
 
 namespace gfo::cli {
 
@@ -166,14 +171,61 @@ void print_summary(const std::vector<campaign::SummaryRow>& rows) {
                  "the successes)\n";
 }
 
+campaign::CampaignSpec read_spec(const RunArguments& arguments) {
+  return arguments.campaign_file.empty() ? campaign::default_campaign()
+                                         : campaign::read_campaign_file(arguments.campaign_file);
+}
+
+#if !GFO_HAVE_MPI
+// The rank and size an MPI launcher gave this process, from its environment (for a gfobench
+// built without MPI, which cannot ask MPI); nullopt when no launcher started it.
+std::optional<std::pair<long, long>> launcher_rank_and_size() {
+  for (const auto& [rank, size] :
+       {std::pair{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"},
+        std::pair{"PMI_RANK", "PMI_SIZE"}, std::pair{"SLURM_PROCID", "SLURM_STEP_NUM_TASKS"}})
+    if (std::getenv(rank) != nullptr && std::getenv(size) != nullptr)
+      return std::pair{std::atol(std::getenv(rank)), std::atol(std::getenv(size))};
+  return std::nullopt;
+}
+#endif
+
 int run(const RunArguments& arguments) {
-  const campaign::CampaignSpec spec = arguments.campaign_file.empty()
-                                          ? campaign::default_campaign()
-                                          : campaign::read_campaign_file(arguments.campaign_file);
+#if GFO_HAVE_MPI
+  // Under mpirun or srun: rank 0 owns the output folder, the others run trials it hands out.
+  std::unique_ptr<campaign::mpi::Session> session;
+  if (campaign::mpi::launched_by_mpi()) session = std::make_unique<campaign::mpi::Session>();
+  const bool leader = !session || session->rank() == 0;
+  campaign::CampaignSpec spec;
+  if (session) {
+    std::optional<std::string> error;
+    try {
+      spec = read_spec(arguments);
+    } catch (const std::exception& failure) {
+      error = failure.what();
+    }
+    // Every rank reads the campaign; only rank 0 reports a bad one, and every rank fails.
+    if (const auto first = campaign::mpi::first_error(*session, error)) {
+      if (leader) throw UsageError(*first);
+      throw CLI::RuntimeError(2);
+    }
+  } else {
+    spec = read_spec(arguments);
+  }
+#else
+  if (const auto launcher = launcher_rank_and_size(); launcher && launcher->second > 1) {
+    if (launcher->first != 0) throw CLI::RuntimeError(2);
+    throw UsageError(
+        "this gfobench was built without MPI, so its " + std::to_string(launcher->second) +
+        " ranks cannot share one campaign; run it without mpirun/srun, or build it where "
+        "MPI is found (libopenmpi-dev; CMake option GFO_WITH_MPI)");
+  }
+  const bool leader = true;
+  const campaign::CampaignSpec spec = read_spec(arguments);
+#endif
   if (arguments.print_default) {
     if (!arguments.campaign_file.empty())
       throw UsageError("--print-default takes no campaign file (it prints the built-in one)");
-    std::cout << campaign::to_toml(spec);
+    if (leader) std::cout << campaign::to_toml(spec);
     return 0;
   }
   campaign::RunnerOptions options;
@@ -181,18 +233,25 @@ int run(const RunArguments& arguments) {
                                               : std::filesystem::path(arguments.out_dir);
   options.jobs = arguments.jobs;
   ProgressPrinter printer;
-  options.progress = [&printer](const campaign::ProgressUpdate& update) {
-    printer(update);
-    if (update.done == update.total) g_writing_results = true;
-  };
-  options.warning = [&printer](const std::string& warning) {
-    printer.finish();
-    std::cerr << "gfobench: warning: " << warning << '\n';
-  };
+  if (leader) {
+    options.progress = [&printer](const campaign::ProgressUpdate& update) {
+      printer(update);
+      if (update.done == update.total) g_writing_results = true;
+    };
+    options.warning = [&printer](const std::string& warning) {
+      printer.finish();
+      std::cerr << "gfobench: warning: " << warning << '\n';
+    };
+  }
   options.stop = &g_interrupted;
 
-  std::cerr << "gfobench: campaign '" << spec.name << "' (" << spec.file
-            << "): " << spec.trial_count() << " trials into " << options.out_dir.string() << "\n";
+  if (leader)
+    std::cerr << "gfobench: campaign '" << spec.name << "' (" << spec.file
+              << "): " << spec.trial_count() << " trials into " << options.out_dir.string()
+#if GFO_HAVE_MPI
+              << (session ? " on " + std::to_string(session->size()) + " MPI ranks" : "")
+#endif
+              << "\n";
   g_interrupted = false;
   g_writing_results = false;
   struct sigaction action {};
@@ -209,13 +268,24 @@ int run(const RunArguments& arguments) {
     g_writing_results = false;
   };
   try {
-    outcome = campaign::run_campaign(spec, options);
+#if GFO_HAVE_MPI
+    if (session)
+      outcome = campaign::mpi::run_campaign_mpi(*session, spec, options);
+    else
+#endif
+      outcome = campaign::run_campaign(spec, options);
+#if GFO_HAVE_MPI
+  } catch (const campaign::mpi::FailedElsewhere&) {
+    restore();
+    throw CLI::RuntimeError(2);  // rank 0 reports the error
+#endif
   } catch (...) {
     restore();
     printer.finish();
     throw;
   }
   restore();
+  if (!leader) return outcome.complete ? 0 : 130;
   if (!outcome.complete) {
     printer.finish();
     std::cerr << "gfobench: interrupted: " << outcome.results.trials.size() << " of "

@@ -14,7 +14,7 @@ inline nlohmann::json untimed(const std::vector<Trial>& trials) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& trial : trials) {
     nlohmann::json json = to_json(trial);
-    for (const char* field : {"wall_seconds", "cpu_seconds", "objective_seconds"})
+    for (const char* field : {"wall_seconds", "cpu_seconds", "objective_seconds", "host", "rank"})
       json.erase(field);
     list.push_back(json);
   }

@@ -3,7 +3,8 @@
 
 usage: same_trials.py RESULTS.json RESULTS.json [...]
 
-Every trial field but the wall, CPU and objective times must be equal: best_f, best_x,
+Every trial field but the wall, CPU and objective times and where it ran (host, MPI rank)
+must be equal: best_f, best_x,
 evaluations, evaluations to targets, traces, terminations and messages. Floats are compared by
 their exact value (JSON keeps 17 significant digits, enough to tell any two doubles apart).
 """
@@ -11,6 +12,7 @@ import json
 import sys
 
 TIMINGS = {"wall_seconds", "cpu_seconds", "objective_seconds"}
+WHERE = {"host", "rank"}
 
 
 def trials(path):
@@ -19,7 +21,7 @@ def trials(path):
     out = {}
     for trial in data["trials"]:
         key = (trial["problem"], trial["solver"], trial["repetition"])
-        out[key] = {k: v for k, v in trial.items() if k not in TIMINGS}
+        out[key] = {k: v for k, v in trial.items() if k not in TIMINGS | WHERE}
     return out
 
 

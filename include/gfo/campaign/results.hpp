@@ -8,6 +8,7 @@
 //   registry id, as gfo::solve sets it.
 // - evaluations_to_target has one entry per target of the trial's problem, in the campaign's
 //   order: the first evaluation at which best_f <= target, or nullopt (null) if never.
+// - "host", "rank" (per trial) and "machines" (per result set) are optional on read.
 // - save_results_atomically writes a temporary file beside the destination and renames it,
 //   so a reader never sees half a file and a crash leaves the previous file intact.
 #pragma once
@@ -39,12 +40,19 @@ struct Trial {
   std::string solver_id;
   std::uint64_t repetition = 0;
   std::vector<TargetHit> evaluations_to_target;
+  // Where it ran (optional in JSON: result sets written before these fields lack them): the
+  // host's name, and the MPI rank when the campaign ran under mpirun or srun.
+  std::optional<std::string> host;
+  std::optional<int> rank;
 
   const std::string& problem() const { return run.problem; }
 };
 
 struct ResultSet {
   nlohmann::json machine = nlohmann::json::object();
+  // One description per host that ran trials (machine.hpp's host_description), since timings
+  // from different machines are not comparable; empty for result sets written without it.
+  std::vector<nlohmann::json> machines;
   CampaignSpec campaign;
   std::vector<Trial> trials;
 };

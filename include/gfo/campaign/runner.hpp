@@ -11,7 +11,9 @@
 //   lock ends with the process, so a killed run leaves none behind.
 // - OUT/journal.jsonl starts with a header line {"journal": "gfobench-journal/1", "campaign":
 //   identity_json(...), "build": {executable_fingerprint, compiler, flags, build type}},
-//   followed by one trial object per line (results.hpp's to_json), each appended with one
+//   then one {"machine": host_description} line per host that runs trials (written when the
+//   journal has no equal line yet; results.json's "machines" lists them all),
+//   and one trial object per line (results.hpp's to_json), each appended with one
 //   write(2) (O_APPEND) as its trial finishes, in completion order. If the journal exists, its
 //   header must describe the same campaign and build (else std::runtime_error saying how it differs
 //   and what to do), so one result set never mixes two builds; its trials are kept and not run
@@ -26,6 +28,8 @@
 //   (SIGINT) or `stop_after_trials` trials have finished in this call, no new trial starts; the
 //   running ones finish and are journaled; the call returns with complete == false, without
 //   writing the results, even when those were the last trials.
+// - With run_remote set (the MPI runner, mpi_runner.hpp), remote_slots more workers take trials
+//   from the same counter and hand each to run_remote; its trial is journaled like a local one.
 // - When every trial is done, OUT/results.json and OUT/summary.csv are written atomically,
 //   trials in the campaign's fixed order. The journal is kept (a rerun is then a no-op that
 //   rewrites the results).
@@ -34,6 +38,8 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <optional>
 
 #include <gfo/campaign/results.hpp>
 
@@ -56,6 +62,14 @@ struct RunnerOptions {
   std::size_t stop_after_trials = 0;        // 0: never; else stop after this many (test hook)
   // Called with each warning (a damaged journal line skipped), before the first trial.
   std::function<void(const std::string&)> warning;
+  // Recorded in each trial run in this process as its "rank" (the MPI runner sets it).
+  std::optional<int> rank;
+  // Descriptions of the hosts running trials (machine.hpp's host_description); empty: this one.
+  std::vector<nlohmann::json> machines;
+  // Trials run by other processes: remote_slots workers more, each handing the trials it takes
+  // to run_remote(slot, trial index), which returns the trial as run elsewhere (or throws).
+  std::size_t remote_slots = 0;
+  std::function<Trial(std::size_t slot, std::size_t trial_index)> run_remote;
 };
 
 struct CampaignRun {
@@ -69,6 +83,15 @@ struct CampaignRun {
 };
 
 CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options);
+
+// Builds every solver of `spec` and checks every (problem, solver) pair as run_campaign does
+// before any trial (same exceptions), and resolves spec.solvers' options (defaults included).
+std::vector<std::unique_ptr<Solver>> build_checked_solvers(CampaignSpec& spec);
+
+// Trial `trial_index` of `spec` as run_campaign runs it: on `problem` (built from the trial's
+// problem id) with `solver` (built from the trial's solver entry); host and rank unset.
+Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& solver,
+                std::size_t trial_index);
 
 // The trial's key for resume matching and journal lookup.
 std::string trial_identity(const std::string& problem, const std::string& label,
