@@ -9,6 +9,8 @@ packages=(
   gnuplot-nox
   pybind11-dev python3-dev python3-numpy python3-scipy
 )
+# gfobench run across MPI ranks (mpirun, srun) and its tests.
+packages+=(libopenmpi-dev openmpi-bin)
 # The report test opens the HTML report in a real browser.
 if [[ "${GFO_WITH_BROWSER:-0}" == 1 ]]; then packages+=(chromium); fi
 # The CI checks: clang's sanitizers and libFuzzer, python3 for comparing result sets.

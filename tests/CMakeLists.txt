@@ -97,3 +97,17 @@ if(TARGET gfo_python)
 endif()
 gfo_test(test_solver_options solvers/options_test.cpp)
 target_link_libraries(test_solver_options PRIVATE gfobench::cli)
+# gfobench run under mpirun, only where MPI is found: the trials of 1, 2 and 3 ranks are those
+# of one process; a killed job, or one rank killed, resumes; a bad campaign is reported once.
+# Ranks are oversubscribed (the 2-core CI machine runs 3); one such test at a time.
+if(GFO_MPI AND MPIEXEC_EXECUTABLE)
+  find_program(GFO_TEST_PYTHON3 NAMES python3 REQUIRED)
+  foreach(check "same;1;2" "same;2;1" "same;3;2" "resume" "rank-dies" "bad-campaign")
+    string(REPLACE ";" "_" name "mpi_run_${check}")
+    add_test(NAME ${name}
+      COMMAND ${GFO_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/campaign/mpi_run_test.py
+        $<TARGET_FILE:gfobench> ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/${name}
+        ${check})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300 RESOURCE_LOCK gfo_mpi LABELS mpi)
+  endforeach()
+endif()
