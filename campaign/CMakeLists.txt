@@ -4,6 +4,7 @@ gfo_library(campaign
   campaign_spec.cpp
   campaign_file.cpp
   machine.cpp
+  merge.cpp
   results.cpp
   runner.cpp
   statistics.cpp

@@ -145,7 +145,6 @@ void append_line(int fd, const std::string& line, const std::filesystem::path& p
 
 struct JournalContents {
   std::vector<Trial> trials;
-  std::vector<nlohmann::json> machines;  // the {"machine": ...} lines' descriptions
   bool has_header = false;
 };
 
@@ -206,10 +205,6 @@ JournalContents read_journal(const std::filesystem::path& path, const nlohmann::
       contents.has_header = true;
       continue;
     }
-    if (json.is_object() && json.size() == 1 && json.contains("machine")) {
-      contents.machines.push_back(json.at("machine"));
-      continue;
-    }
     try {
       contents.trials.push_back(trial_from_json(json));
     } catch (const std::exception& error) {
@@ -225,6 +220,43 @@ JournalContents read_journal(const std::filesystem::path& path, const nlohmann::
                                error.message() + ")");
   }
   return contents;
+}
+
+// OUT/machines.jsonl: one description per host that has run trials into OUT, each once, so
+// that a campaign resumed elsewhere still describes every host its trials ran on. Appends the
+// descriptions of `current` not in it yet; returns them all. A damaged line is skipped.
+std::vector<nlohmann::json> record_machines(const std::filesystem::path& path,
+                                            const std::vector<nlohmann::json>& current,
+                                            const std::function<void(const std::string&)>& warn) {
+  std::vector<nlohmann::json> machines;
+  if (std::filesystem::exists(path)) {
+    std::istringstream in(read_file(path));
+    std::string line;
+    for (std::size_t number = 1; std::getline(in, line); ++number) {
+      try {
+        const auto machine = nlohmann::json::parse(line);
+        if (!machine.is_object()) throw std::invalid_argument("not an object");
+        machines.push_back(machine);
+      } catch (const std::exception&) {
+        warn(path.string() + ":" + std::to_string(number) +
+             ": not a host description (a JSON object); it is skipped");
+      }
+    }
+  }
+  std::string added;
+  for (const auto& machine : current) {
+    if (std::find(machines.begin(), machines.end(), machine) != machines.end()) continue;
+    added += machine.dump() + "\n";
+    machines.push_back(machine);
+  }
+  if (!added.empty()) {
+    const Descriptor file(::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644));
+    if (file.get() < 0)
+      throw std::runtime_error(path.string() + ": cannot be opened for appending (" +
+                               errno_text(errno) + ")");
+    append_line(file.get(), added, path);
+  }
+  return machines;
 }
 
 Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& solver,
@@ -338,14 +370,9 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
                              errno_text(errno) + ")");
   if (!journal.has_header) append_line(journal_file->get(), header.dump() + "\n", outcome.journal);
   const std::string host = host_name();
-  std::vector<nlohmann::json> machines = journal.machines;
-  for (const auto& machine :
-       options.machines.empty() ? std::vector{host_description()} : options.machines) {
-    if (std::find(machines.begin(), machines.end(), machine) != machines.end()) continue;
-    append_line(journal_file->get(), nlohmann::json{{"machine", machine}}.dump() + "\n",
-                outcome.journal);
-    machines.push_back(machine);
-  }
+  const std::vector<nlohmann::json> machines = record_machines(
+      options.out_dir / "machines.jsonl",
+      options.machines.empty() ? std::vector{host_description()} : options.machines, warn);
 
   std::mutex mutex;  // guards done, the journal, the counters and progress
   std::size_t finished = outcome.resumed;

@@ -12,8 +12,11 @@
 #include <utility>
 
 #include <gfo/campaign/campaign_file.hpp>
+#include <gfo/campaign/machine.hpp>
+#include <gfo/campaign/merge.hpp>
 #include <gfo/campaign/runner.hpp>
 #include <gfo/campaign/summary.hpp>
+#include <gfo/common/files.hpp>
 #include <gfo/common/text_table.hpp>
 #include "cli/commands.hpp"
 #if GFO_HAVE_MPI
@@ -302,6 +305,43 @@ int run(const RunArguments& arguments) {
   return 0;
 }
 
+struct MergeArguments {
+  std::vector<std::string> sets;
+  std::string out_dir;
+};
+
+void run_merge(const MergeArguments& arguments) {
+  std::vector<campaign::NamedResults> sets;
+  for (const auto& path : arguments.sets) {
+    try {
+      sets.push_back({path, campaign::load_results(path)});
+    } catch (const std::exception& error) {
+      throw UsageError(error.what());
+    }
+  }
+  campaign::ResultSet merged;
+  try {
+    merged = campaign::merge_results(sets);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
+  const std::filesystem::path out = arguments.out_dir;
+  for (const char* existing : {"results.json", "journal.jsonl"})
+    if (std::filesystem::exists(out / existing))
+      throw UsageError((out / existing).string() +
+                       " exists; merge writes into a new or empty folder (give another --out)");
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error) throw UsageError(out.string() + ": cannot be created (" + error.message() + ")");
+  campaign::save_results_atomically(merged, out / "results.json");
+  write_file_atomically(out / "summary.csv", campaign::summary_csv(campaign::summarize(merged)));
+  if (const auto warning = campaign::mixed_machines_warning(merged))
+    std::cerr << "gfobench: warning: " << out.string() << ": " << *warning << '\n';
+  std::cout << "merged " << merged.trials.size() << " trials of " << sets.size()
+            << " result sets into " << (out / "results.json").string() << ", "
+            << (out / "summary.csv").string() << "\n";
+}
+
 }  // namespace
 
 void add_campaign_commands(CLI::App& app) {
@@ -324,6 +364,18 @@ void add_campaign_commands(CLI::App& app) {
       std::exit(status);
     }
   });
+
+  auto merge = std::make_shared<MergeArguments>();
+  auto* merge_command = app.add_subcommand(
+      "merge",
+      "join result sets of one experiment run in parts (several jobs or machines): trials in "
+      "several sets must be identical, together they must cover the whole campaign");
+  merge_command->add_option("SETS", merge->sets, "result files or folders (two or more)")
+      ->required()
+      ->expected(2, -1);
+  merge_command->add_option("--out,-o", merge->out_dir, "folder of the merged results.json")
+      ->required();
+  merge_command->callback([merge] { run_merge(*merge); });
 }
 
 }  // namespace gfo::cli

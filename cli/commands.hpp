@@ -9,7 +9,7 @@ namespace gfo::cli {
 void add_problem_commands(CLI::App& app, CLI::App& list);
 // list solvers, solve
 void add_solver_commands(CLI::App& app, CLI::App& list);
-// run
+// run, merge
 void add_campaign_commands(CLI::App& app);
 // compare, report, history
 void add_report_commands(CLI::App& app);

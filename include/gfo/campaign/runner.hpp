@@ -11,15 +11,16 @@
 //   lock ends with the process, so a killed run leaves none behind.
 // - OUT/journal.jsonl starts with a header line {"journal": "gfobench-journal/1", "campaign":
 //   identity_json(...), "build": {executable_fingerprint, compiler, flags, build type}},
-//   then one {"machine": host_description} line per host that runs trials (written when the
-//   journal has no equal line yet; results.json's "machines" lists them all),
-//   and one trial object per line (results.hpp's to_json), each appended with one
+//   followed by one trial object per line (results.hpp's to_json), each appended with one
 //   write(2) (O_APPEND) as its trial finishes, in completion order. If the journal exists, its
 //   header must describe the same campaign and build (else std::runtime_error saying how it differs
 //   and what to do), so one result set never mixes two builds; its trials are kept and not run
 //   again (matched by problem, solver label, repetition and seed). A damaged trial line (not JSON,
 //   not a trial) or a partial last line (a crash while writing) is skipped with a warning naming
 //   its line, and its trial runs again; a damaged header line throws.
+// - OUT/machines.jsonl holds one description (machine.hpp's host_description) per host that has
+//   run trials into OUT (this one, or options.machines), each once; results.json's "machines"
+//   lists them all, so a campaign resumed elsewhere still says where its trials ran.
 // - Each trial runs gfo::solve with the campaign's budget, max_wall_seconds and record_points,
 //   no target (a trial runs its whole budget, so that every target's ERT is measured on the
 //   same runs), and the seed trial_seed(campaign seed, problem, label, repetition). The result

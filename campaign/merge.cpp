@@ -1,0 +1,177 @@
+#include <gfo/campaign/merge.hpp>
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <tuple>
+
+namespace gfo::campaign {
+
+namespace {
+
+using TrialCoordinates = std::tuple<std::string, std::string, std::uint64_t>;
+
+std::string short_text(const nlohmann::json& value) {
+  if (value.is_null()) return "absent";
+  std::string text = value.dump();
+  return text.size() > 60 ? text.substr(0, 57) + "..." : text;
+}
+
+// What decides a trial's result and is not one of its coordinates.
+nlohmann::json experiment(const CampaignSpec& spec) {
+  nlohmann::json json = identity_json(spec);
+  for (const char* coordinate : {"name", "problems", "solvers", "repetitions", "targets"})
+    json.erase(coordinate);
+  return json;
+}
+
+// The trial as JSON without timings and where it ran, each field dumped (dump compares NaN,
+// written as null, equal to itself, which nlohmann's == does not).
+std::map<std::string, std::string> untimed_fields(const Trial& trial) {
+  std::map<std::string, std::string> fields;
+  const nlohmann::json json = to_json(trial);
+  for (const auto& [key, value] : json.items())
+    if (key != "wall_seconds" && key != "cpu_seconds" && key != "objective_seconds" &&
+        key != "host" && key != "rank")
+      fields[key] = value.dump();
+  return fields;
+}
+
+std::optional<std::string> first_difference(const Trial& a, const Trial& b) {
+  const auto left = untimed_fields(a), right = untimed_fields(b);
+  for (const auto& [key, value] : left) {
+    const auto found = right.find(key);
+    if (found == right.end() || found->second != value) return key;
+  }
+  for (const auto& [key, value] : right)
+    if (!left.count(key)) return key;
+  return std::nullopt;
+}
+
+std::string trial_name(const TrialCoordinates& key) {
+  return std::get<1>(key) + " on " + std::get<0>(key) + ", repetition " +
+         std::to_string(std::get<2>(key));
+}
+
+}  // namespace
+
+ResultSet merge_results(const std::vector<NamedResults>& sets) {
+  if (sets.empty()) throw std::invalid_argument("merge: no result sets given");
+  const NamedResults& first = sets.front();
+  ResultSet merged;
+  merged.machine = first.results.machine;
+  merged.campaign = first.results.campaign;
+  CampaignSpec& campaign = merged.campaign;
+  campaign.problems.clear();
+  campaign.solvers.clear();
+  campaign.repetitions.clear();
+  campaign.targets.clear();
+  campaign.file = "merged:";
+
+  std::map<std::string, std::string> target_source, solver_source;
+  std::map<TrialCoordinates, std::pair<const Trial*, const std::string*>> trials;
+  const nlohmann::json reference = experiment(first.results.campaign);
+  const auto fingerprint = [](const ResultSet& set) {
+    return set.machine.is_object() ? set.machine.value("executable_fingerprint", nlohmann::json())
+                                   : nlohmann::json();
+  };
+  for (const auto& [source, results] : sets) {
+    const CampaignSpec& spec = results.campaign;
+    campaign.file += " " + source;
+    const auto mismatch = [&](const std::string& what, const nlohmann::json& theirs,
+                              const nlohmann::json& ours, const std::string& their_source) {
+      return std::invalid_argument("cannot merge " + source + " with " + their_source + ": " +
+                                   what + " differs (" + short_text(ours) + " against " +
+                                   short_text(theirs) + "); they are not one experiment");
+    };
+    const nlohmann::json mine = experiment(spec);
+    for (const auto& [key, value] : reference.items())
+      if (!mine.contains(key) || mine.at(key) != value)
+        throw mismatch("campaign field '" + key + "'", value,
+                       mine.contains(key) ? mine.at(key) : nlohmann::json(), first.source);
+    for (const auto& [key, value] : mine.items())
+      if (!reference.contains(key))
+        throw mismatch("campaign field '" + key + "'", nullptr, value, first.source);
+    const auto build = fingerprint(results), first_build = fingerprint(first.results);
+    if (build.is_string() && first_build.is_string() && build != first_build)
+      throw mismatch("the build (machine.executable_fingerprint)", first_build, build,
+                     first.source);
+
+    for (const auto& problem : spec.problems)
+      if (std::find(campaign.problems.begin(), campaign.problems.end(), problem) ==
+          campaign.problems.end())
+        campaign.problems.push_back(problem);
+    for (const auto& [problem, values] : spec.targets) {
+      const auto known = campaign.targets.find(problem);
+      if (known == campaign.targets.end()) {
+        campaign.targets[problem] = values;
+        target_source[problem] = source;
+      } else if (known->second != values) {
+        throw mismatch("the targets of " + problem, known->second, values, target_source[problem]);
+      }
+    }
+    for (const auto& entry : spec.solvers) {
+      const auto known = std::find_if(campaign.solvers.begin(), campaign.solvers.end(),
+                                      [&](const SolverEntry& e) { return e.label == entry.label; });
+      if (known == campaign.solvers.end()) {
+        campaign.solvers.push_back(entry);
+        solver_source[entry.label] = source;
+        continue;
+      }
+      const nlohmann::json theirs = {{"id", known->id}, {"options", known->options}};
+      const nlohmann::json ours = {{"id", entry.id}, {"options", entry.options}};
+      if (theirs != ours)
+        throw mismatch("solver '" + entry.label + "'", theirs, ours, solver_source[entry.label]);
+    }
+    for (const auto repetition : spec.repetitions)
+      if (std::find(campaign.repetitions.begin(), campaign.repetitions.end(), repetition) ==
+          campaign.repetitions.end())
+        campaign.repetitions.push_back(repetition);
+
+    for (const auto& trial : results.trials) {
+      const TrialCoordinates key{trial.problem(), trial.label, trial.repetition};
+      const auto [known, inserted] = trials.try_emplace(key, &trial, &source);
+      if (inserted) continue;
+      if (const auto field = first_difference(*known->second.first, trial))
+        throw std::invalid_argument("cannot merge " + source + " with " + *known->second.second +
+                                    ": trial " + trial_name(key) + " differs in '" + *field +
+                                    "' (the same trial must give the same result; were they "
+                                    "run by the same build?)");
+    }
+    for (const auto& machine : results.machines)
+      if (std::find(merged.machines.begin(), merged.machines.end(), machine) ==
+          merged.machines.end())
+        merged.machines.push_back(machine);
+  }
+
+  std::vector<std::string> missing;
+  std::size_t missing_count = 0;
+  for (std::size_t i = 0; i < campaign.trial_count(); ++i) {
+    const TrialKey key = trial_key(campaign, i);
+    const TrialCoordinates coordinates{campaign.problems[key.problem_index],
+                                       campaign.solvers[key.solver_index].label,
+                                       campaign.repetitions[key.repetition_index]};
+    const auto found = trials.find(coordinates);
+    if (found == trials.end()) {
+      ++missing_count;
+      if (missing.size() < 3) missing.push_back(trial_name(coordinates));
+      continue;
+    }
+    merged.trials.push_back(*found->second.first);
+  }
+  if (missing_count != 0) {
+    std::string list;
+    for (const auto& name : missing)
+      list += (list.empty() ? "" : "; ") + name;
+    throw std::invalid_argument(
+        "the merged campaign (" + std::to_string(campaign.problems.size()) + " problems x " +
+        std::to_string(campaign.solvers.size()) + " solvers x " +
+        std::to_string(campaign.repetitions.size()) + " repetitions) would lack " +
+        std::to_string(missing_count) + " trials, such as " + list +
+        "; merge sets that together hold every problem x solver x repetition");
+  }
+  return merged;
+}
+
+}  // namespace gfo::campaign

@@ -1,0 +1,179 @@
+// gfobench merge: a campaign run in parts and merged is the campaign run whole (compared with
+// an actual whole run, timings aside); sets that are not one experiment are refused, naming
+// what differs. Also the host and rank of trials, and the warning for mixed machines.
+#include <gfo/campaign/merge.hpp>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <gfo/campaign/campaign_file.hpp>
+#include <gfo/campaign/machine.hpp>
+#include <gfo/campaign/runner.hpp>
+#include "tests/campaign/untimed_trials.hpp"
+
+namespace gfo::campaign {
+namespace {
+
+using gfo::campaign::testing::untimed;
+
+struct TempDir {
+  explicit TempDir(const std::string& name) {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / ("gfo-" + name + "-XXXXXX")).string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path = pattern;
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  std::filesystem::path path;
+};
+
+std::string campaign_text(const std::string& problems, const std::string& solvers,
+                          const std::string& extra = "") {
+  return "name = \"parts\"\nbudget = 800\nrepetitions = 2\nproblems = [" + problems +
+         "]\nsolvers = [" + solvers + "]\ntargets = [10, 1]\n" + extra;
+}
+
+ResultSet run_text(const std::string& text) {
+  TempDir out("merge");
+  RunnerOptions options;
+  options.out_dir = out.path;
+  options.jobs = 2;
+  CampaignRun run = run_campaign(parse_campaign(text, "merge_test.toml"), options);
+  if (!run.complete) throw std::runtime_error("campaign did not complete");
+  run.results.machine = machine_info();
+  return run.results;
+}
+
+const std::string kProblems = R"("branin", "rastrigin-2")";
+const std::string kSolvers = R"("mc", { id = "mc-reduce", label = "mcr" })";
+
+TEST(Merge, PartsByProblemGiveTheWholeCampaign) {
+  const ResultSet whole = run_text(campaign_text(kProblems, kSolvers));
+  const ResultSet first = run_text(campaign_text(R"("branin")", kSolvers));
+  const ResultSet second = run_text(campaign_text(R"("rastrigin-2")", kSolvers));
+  const ResultSet merged = merge_results({{"first", first}, {"second", second}});
+  EXPECT_EQ(merged.campaign.problems, whole.campaign.problems);
+  EXPECT_EQ(identity_json(merged.campaign), identity_json(whole.campaign));
+  EXPECT_EQ(untimed(merged.trials), untimed(whole.trials));
+  EXPECT_EQ(merged.campaign.file, "merged: first second");
+  EXPECT_FALSE(merged.machines.empty());
+}
+
+TEST(Merge, OverlappingIdenticalTrialsAreKeptOnce) {
+  const ResultSet whole = run_text(campaign_text(kProblems, kSolvers));
+  const ResultSet part = run_text(campaign_text(R"("rastrigin-2")", R"("mc")"));
+  const ResultSet merged = merge_results({{"part", part}, {"whole", whole}});
+  EXPECT_EQ(merged.trials.size(), whole.trials.size());
+  // The order is that of first appearance: rastrigin-2 first, as the first set lists it.
+  EXPECT_EQ(merged.campaign.problems, (std::vector<std::string>{"rastrigin-2", "branin"}));
+  EXPECT_EQ(merged.trials.front().problem(), "rastrigin-2");
+}
+
+std::string message_of(const std::vector<NamedResults>& sets) {
+  try {
+    merge_results(sets);
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+TEST(Merge, AnotherBudgetIsAnotherExperiment) {
+  const ResultSet a = run_text(campaign_text(R"("branin")", kSolvers));
+  ResultSet b = run_text(campaign_text(R"("rastrigin-2")", kSolvers));
+  b.campaign.budget = 900;
+  const std::string message = message_of({{"a", a}, {"b", b}});
+  EXPECT_NE(message.find("'budget' differs (900 against 800)"), std::string::npos) << message;
+}
+
+TEST(Merge, ATrialThatDiffersIsRefusedWithItsField) {
+  const ResultSet a = run_text(campaign_text(kProblems, kSolvers));
+  ResultSet b = a;
+  b.trials[3].run.best_f += 1.0;
+  b.trials[3].run.wall_seconds += 1.0;
+  ResultSet c = a;
+  c.trials[3].run.wall_seconds += 1.0;  // timings and where it ran may differ
+  c.trials[3].host = "elsewhere";
+  c.trials[3].rank = 7;
+  EXPECT_EQ(merge_results({{"a", a}, {"c", c}}).trials.size(), a.trials.size());
+  const std::string message = message_of({{"a", a}, {"b", b}});
+  EXPECT_NE(message.find("cannot merge b with a: trial mcr on branin, repetition 2 differs in "
+                         "'best_f'"),
+            std::string::npos)
+      << message;
+}
+
+TEST(Merge, SetsThatLeaveTrialsOutAreRefused) {
+  const ResultSet a = run_text(campaign_text(R"("branin")", R"("mc")"));
+  const ResultSet b =
+      run_text(campaign_text(R"("rastrigin-2")", R"({ id = "mc-reduce", label = "mcr" })"));
+  const std::string message = message_of({{"a", a}, {"b", b}});
+  EXPECT_NE(message.find("would lack 4 trials, such as mcr on branin, repetition 1"),
+            std::string::npos)
+      << message;
+}
+
+TEST(Merge, OneLabelForTwoSolversIsRefused) {
+  const ResultSet a = run_text(campaign_text(R"("branin")", R"({ id = "mc", label = "x" })"));
+  const ResultSet b =
+      run_text(campaign_text(R"("rastrigin-2")", R"({ id = "mc-reduce", label = "x" })"));
+  const std::string message = message_of({{"a", a}, {"b", b}});
+  EXPECT_NE(message.find("solver 'x' differs"), std::string::npos) << message;
+}
+
+TEST(Merge, AnotherBuildIsRefused) {
+  const ResultSet a = run_text(campaign_text(R"("branin")", kSolvers));
+  ResultSet b = run_text(campaign_text(R"("rastrigin-2")", kSolvers));
+  b.machine["executable_fingerprint"] = "0123456789abcdef";
+  const std::string message = message_of({{"a", a}, {"b", b}});
+  EXPECT_NE(message.find("the build (machine.executable_fingerprint) differs"), std::string::npos)
+      << message;
+}
+
+TEST(Trials, HostAndRankAreOptionalAndKept) {
+  ResultSet set = run_text(campaign_text(R"("branin")", R"("mc")"));
+  ASSERT_TRUE(set.trials.front().host.has_value());
+  EXPECT_EQ(*set.trials.front().host, host_name());
+  EXPECT_FALSE(set.trials.front().rank.has_value());  // not under MPI
+  Trial trial = set.trials.front();
+  trial.rank = 3;
+  const Trial back = trial_from_json(to_json(trial));
+  EXPECT_EQ(back.host, trial.host);
+  EXPECT_EQ(back.rank, std::optional<int>(3));
+  nlohmann::json old = to_json(trial);
+  old.erase("host");
+  old.erase("rank");
+  const Trial without = trial_from_json(old);
+  EXPECT_FALSE(without.host.has_value());
+  EXPECT_FALSE(without.rank.has_value());
+}
+
+TEST(Machines, MixedMachinesAreWarnedAbout) {
+  ResultSet set = run_text(campaign_text(kProblems, R"("mc")"));
+  ASSERT_EQ(set.machines.size(), 1u);
+  EXPECT_EQ(set.machines[0].at("host"), host_name());
+  EXPECT_FALSE(mixed_machines_warning(set).has_value());
+  // A second host with the same CPU and cores is the same machine.
+  nlohmann::json twin = set.machines[0];
+  twin["host"] = "twin";
+  set.machines.push_back(twin);
+  set.trials[0].host = "twin";
+  EXPECT_FALSE(mixed_machines_warning(set).has_value());
+  nlohmann::json other = twin;
+  other["host"] = "other";
+  other["cpu_model"] = "Another CPU";
+  other["cores"] = 64;
+  set.machines.push_back(other);
+  set.trials[1].host = "other";
+  const auto warning = mixed_machines_warning(set);
+  ASSERT_TRUE(warning.has_value());
+  EXPECT_NE(warning->find("2 different machines"), std::string::npos) << *warning;
+  EXPECT_NE(warning->find("Another CPU, 64 cores (other)"), std::string::npos) << *warning;
+  // Trials that do not say where they ran (older result sets) give no warning.
+  for (auto& trial : set.trials)
+    trial.host.reset();
+  EXPECT_FALSE(mixed_machines_warning(set).has_value());
+}
+
+}  // namespace
+}  // namespace gfo::campaign
