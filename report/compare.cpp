@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include <gfo/campaign/analysis.hpp>
+#include <gfo/campaign/machine.hpp>
 #include <gfo/report/value_format.hpp>
 
 namespace gfo::report {
@@ -188,6 +189,11 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
                             c.new_source + " " + std::to_string(next.campaign.budget) +
                             "; evaluations and best values are only comparable at one budget");
   c.budget = base.campaign.budget;
+  // Timings of one set that ran on several machines do not compare.
+  if (const auto mixed = campaign::mixed_machines_warning(base))
+    c.notes.push_back("BASE (" + c.base_source + "): " + *mixed);
+  if (const auto mixed = campaign::mixed_machines_warning(next))
+    c.notes.push_back("NEW (" + c.new_source + "): " + *mixed);
 
   const campaign::Analysis base_analysis = campaign::analyze(base);
   const campaign::Analysis new_analysis = campaign::analyze(next);

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include <gfo/campaign/analysis.hpp>
+#include <gfo/campaign/machine.hpp>
 #include <gfo/campaign/statistics.hpp>
 #include <gfo/common/files.hpp>
 #include <gfo/problems/registry.hpp>
@@ -511,6 +512,8 @@ ReportOutput write_report(const campaign::ResultSet& results, const ReportOption
   if (results.trials.empty())
     throw std::invalid_argument("the result set has no trials; nothing to report");
   ReportOutput output;
+  if (const auto mixed = campaign::mixed_machines_warning(results))
+    output.notes.push_back("the result set " + *mixed);
   std::filesystem::create_directories(options.out_dir);
   Plotter plotter(options, output);
   const Layout layout = layout_of(results);

@@ -3,6 +3,8 @@
 // that fails exits 3; nothing wraps, saturates or hangs.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -163,6 +165,34 @@ TEST(CommandLine, ReadErrorsSayWhy) {
   EXPECT_EQ(results.status, 2);
   EXPECT_TRUE(has(results.err, "none.json: cannot be read: No such file or directory"))
       << results.err;
+}
+
+// gfobench merge: two parts of a campaign (split by problem) join into the whole campaign; sets
+// of another experiment, a single set and a folder that holds results are refused.
+TEST(CommandLine, MergeJoinsPartsOfOneCampaign) {
+  TemporaryDirectory dir("cli-merge");
+  const std::string common =
+      "budget = 500\nrepetitions = 2\nsolvers = [\"mc\", \"mc-reduce\"]\ntargets = [1]\n";
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir.path / name) << text;
+  };
+  write("a.toml", "name = \"part\"\nproblems = [\"branin\"]\n" + common);
+  write("b.toml", "name = \"part\"\nproblems = [\"sphere-2\"]\n" + common);
+  write("c.toml", "name = \"part\"\nseed = 7\nproblems = [\"sphere-2\"]\n" + common);
+  for (const char* part : {"a", "b", "c"})
+    ASSERT_EQ(gfobench({"run", std::string(part) + ".toml", "--out", part}, dir).status, 0);
+  const ProgramRun merged = gfobench({"merge", "a", "b", "--out", "ab"}, dir);
+  EXPECT_EQ(merged.status, 0) << merged.err;
+  EXPECT_TRUE(has(merged.out, "merged 8 trials of 2 result sets")) << merged.out;
+  EXPECT_TRUE(std::filesystem::exists(dir.path / "ab" / "summary.csv"));
+  const ProgramRun again = gfobench({"merge", "a", "b", "--out", "ab"}, dir);
+  EXPECT_EQ(again.status, 2);
+  EXPECT_TRUE(has(again.err, "results.json exists")) << again.err;
+  const ProgramRun other = gfobench({"merge", "a", "c", "--out", "ac"}, dir);
+  EXPECT_EQ(other.status, 2);
+  EXPECT_TRUE(has(other.err, "campaign field 'seed' differs (7 against 1)")) << other.err;
+  const ProgramRun single = gfobench({"merge", "a", "--out", "a1"}, dir);
+  EXPECT_EQ(single.status, 2);
 }
 
 }  // namespace
