@@ -16,7 +16,12 @@ target_link_libraries(gfo_campaign PRIVATE Eigen3::Eigen CLI11::CLI11)
 # The MPI runner, only where MPI is found (GFO_MPI, top-level CMakeLists.txt).
 if(GFO_MPI)
   target_sources(gfo_campaign PRIVATE mpi_runner.cpp)
-  target_link_libraries(gfo_campaign PRIVATE MPI::MPI_C)
+  # By path rather than MPI::MPI_C, so that the exported targets need no find_dependency(MPI),
+  # which would make a project using gfobench enable the C language.
+  target_include_directories(gfo_campaign PRIVATE ${MPI_C_INCLUDE_DIRS})
+  target_compile_options(gfo_campaign PRIVATE ${MPI_C_COMPILE_OPTIONS})
+  target_compile_definitions(gfo_campaign PRIVATE ${MPI_C_COMPILE_DEFINITIONS})
+  target_link_libraries(gfo_campaign PRIVATE ${MPI_C_LIBRARIES})
   target_compile_definitions(gfo_campaign PUBLIC GFO_HAVE_MPI=1)
 endif()
 

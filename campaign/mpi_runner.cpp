@@ -248,9 +248,11 @@ CampaignRun follow(CampaignSpec spec, const std::vector<std::unique_ptr<Solver>>
         Trial trial = run_trial(spec, *problem, *solvers[key.solver_index], index);
         trial.host = host;
         trial.rank = rank;
-        reply = "T" + to_json(trial).dump();
+        reply = "T";
+        reply += to_json(trial).dump();
       } catch (const std::exception& error) {
-        reply = std::string("E") + error.what();
+        reply = "E";
+        reply += error.what();
       }
       lock.lock();
       outbox.emplace_back(tag, std::move(reply));
