@@ -30,9 +30,26 @@ namespace {
 // (0 .. jobs - 1); the end of the campaign has a tag of its own.
 constexpr int kEndTag = 32000;  // MPI guarantees tags up to 32767
 
-// How long a waiting loop sleeps between polls: short beside any trial, long enough that the
-// polling costs nothing measurable.
-constexpr auto kPollInterval = std::chrono::microseconds(200);
+// How long a waiting loop waits between polls of MPI: from kShortestPoll right after a message
+// (the next one often follows), doubling while nothing comes, up to kLongestPoll. A poll (an
+// MPI_Iprobe) costs microseconds, so polling at most 20000 times a second and mostly 1000 takes
+// next to nothing from the trials, and a reply waits at most a millisecond. What a thread of
+// this process hands over (a trial to send) wakes the loop at once.
+constexpr auto kShortestPoll = std::chrono::microseconds(50);
+constexpr auto kLongestPoll = std::chrono::microseconds(1000);
+
+class PollInterval {
+ public:
+  void reset() { next_ = kShortestPoll; }
+  std::chrono::microseconds next() {
+    const auto interval = next_;
+    next_ = std::min(next_ * 2, kLongestPoll);
+    return interval;
+  }
+
+ private:
+  std::chrono::microseconds next_ = kShortestPoll;
+};
 
 // What rank 0 sends with kEndTag: how the campaign ended.
 constexpr const char* kEndComplete = "complete";
@@ -153,11 +170,13 @@ CampaignRun lead(const Session& session, CampaignSpec spec, const RunnerOptions&
   std::map<std::string, std::size_t> index_of;  // trial identity -> index, to check replies
   std::mutex mutex;                             // guards slots' replies and `outgoing`
   std::condition_variable replied;
+  std::condition_variable handed_over;  // wakes the MPI loop: a trial to send, or the end
   std::deque<std::pair<std::size_t, std::size_t>> outgoing;  // (slot, trial index) to send
   lead_options.remote_slots = slots.size();
   lead_options.run_remote = [&](std::size_t slot, std::size_t index) {
     std::unique_lock lock(mutex);
     outgoing.emplace_back(slot, index);
+    handed_over.notify_one();
     replied.wait(lock, [&] { return slots[slot].reply.has_value(); });
     const std::string reply = std::move(*slots[slot].reply);
     slots[slot].reply.reset();
@@ -188,9 +207,12 @@ CampaignRun lead(const Session& session, CampaignSpec spec, const RunnerOptions&
     } catch (...) {
       failure = std::current_exception();
     }
+    std::lock_guard guard(mutex);
     finished = true;
+    handed_over.notify_one();
   });
   try {
+    PollInterval interval;
     while (!finished.load()) {
       std::deque<std::pair<std::size_t, std::size_t>> to_send;
       {
@@ -208,7 +230,13 @@ CampaignRun lead(const Session& session, CampaignSpec spec, const RunnerOptions&
         slots[found->second].reply = std::move(message->text);
         replied.notify_all();
       }
-      if (!any && to_send.empty()) std::this_thread::sleep_for(kPollInterval);
+      if (any || !to_send.empty()) {
+        interval.reset();
+        continue;
+      }
+      std::unique_lock lock(mutex);
+      handed_over.wait_for(lock, interval.next(),
+                           [&] { return !outgoing.empty() || finished.load(); });
     }
   } catch (...) {
     // MPI itself failed: nothing more can be sent or received; end the job.
@@ -227,6 +255,7 @@ CampaignRun follow(CampaignSpec spec, const std::vector<std::unique_ptr<Solver>>
                    unsigned jobs, int rank) {
   std::mutex mutex;
   std::condition_variable work;
+  std::condition_variable handed_over;             // wakes the MPI loop: a trial to send back
   std::deque<std::pair<int, std::size_t>> queue;   // (tag, trial index)
   std::deque<std::pair<int, std::string>> outbox;  // (tag, reply)
   bool closing = false;
@@ -256,6 +285,7 @@ CampaignRun follow(CampaignSpec spec, const std::vector<std::unique_ptr<Solver>>
       }
       lock.lock();
       outbox.emplace_back(tag, std::move(reply));
+      handed_over.notify_one();
     }
   };
   std::vector<std::thread> threads;
@@ -263,6 +293,7 @@ CampaignRun follow(CampaignSpec spec, const std::vector<std::unique_ptr<Solver>>
     threads.emplace_back(worker);
   std::string end;
   try {
+    PollInterval interval;
     while (end.empty()) {
       bool any = false;
       while (auto message = poll(0)) {
@@ -286,7 +317,12 @@ CampaignRun follow(CampaignSpec spec, const std::vector<std::unique_ptr<Solver>>
       }
       for (const auto& [tag, reply] : to_send)
         send_text(0, tag, reply);
-      if (!any && to_send.empty()) std::this_thread::sleep_for(kPollInterval);
+      if (any || !to_send.empty()) {
+        interval.reset();  // a trial sent back: its successor comes soon
+        continue;
+      }
+      std::unique_lock lock(mutex);
+      handed_over.wait_for(lock, interval.next(), [&] { return !outbox.empty(); });
     }
   } catch (...) {
     MPI_Abort(MPI_COMM_WORLD, 2);
@@ -364,6 +400,12 @@ CampaignRun run_campaign_mpi(const Session& session, CampaignSpec spec,
   const unsigned jobs = thread_count(options.jobs);
   const auto rank_info =
       gather(session, nlohmann::json{{"jobs", jobs}, {"machine", host_description()}}.dump());
+  if (session.size() == 1) {  // nothing to hand out: run_campaign alone, as without MPI
+    RunnerOptions alone = options;
+    alone.rank = 0;
+    alone.machines = {nlohmann::json::parse(rank_info.front()).at("machine")};
+    return run_campaign(std::move(spec), alone);
+  }
   if (session.rank() == 0) return lead(session, std::move(spec), options, rank_info);
   return follow(std::move(checked), solvers, jobs, session.rank());
 }
