@@ -21,8 +21,11 @@ std::string short_text(const nlohmann::json& value) {
 // What decides a trial's result and is not one of its coordinates.
 nlohmann::json experiment(const CampaignSpec& spec) {
   nlohmann::json json = identity_json(spec);
-  for (const char* coordinate : {"name", "problems", "solvers", "repetitions", "targets"})
+  // The suite only says where the problems came from; with a budget per dimension, "budget" is
+  // that of the largest problem of the set, so parts of other dimensions differ in it.
+  for (const char* coordinate : {"name", "problems", "solvers", "repetitions", "targets", "suite"})
     json.erase(coordinate);
+  if (json.contains("budget_per_dimension")) json.erase("budget");
   return json;
 }
 
@@ -144,6 +147,40 @@ ResultSet merge_results(const std::vector<NamedResults>& sets) {
           merged.machines.end())
         merged.machines.push_back(machine);
   }
+
+  // A suite split into parts is the suite of the union, when the parts cover it all; the
+  // problems then take the suite's order (dimension, function, instance), as in a whole run.
+  campaign.suite.reset();
+  bool all_suites = true;
+  SuiteSpec suite;
+  for (const auto& [source, results] : sets) {
+    const auto& part = results.campaign.suite;
+    if (!part || (!suite.name.empty() && part->name != suite.name)) {
+      all_suites = false;
+      break;
+    }
+    suite.name = part->name;
+    auto join = [](auto& into, const auto& from) {
+      into.insert(into.end(), from.begin(), from.end());
+      std::sort(into.begin(), into.end());
+      into.erase(std::unique(into.begin(), into.end()), into.end());
+    };
+    join(suite.functions, part->functions);
+    join(suite.dimensions, part->dimensions);
+    join(suite.instances, part->instances);
+  }
+  if (all_suites) {
+    auto ids = suite.problem_ids();
+    auto sorted_ids = ids, sorted_problems = campaign.problems;
+    std::sort(sorted_ids.begin(), sorted_ids.end());
+    std::sort(sorted_problems.begin(), sorted_problems.end());
+    if (sorted_ids == sorted_problems) {
+      campaign.problems = std::move(ids);
+      campaign.suite = std::move(suite);
+    }
+  }
+  for (const auto& [source, results] : sets)
+    campaign.budget = std::max(campaign.budget, results.campaign.budget);
 
   std::vector<std::string> missing;
   std::size_t missing_count = 0;
