@@ -59,6 +59,22 @@ TEST(Merge, PartsByProblemGiveTheWholeCampaign) {
   EXPECT_FALSE(merged.machines.empty());
 }
 
+std::string suite_text(const std::string& dimensions) {
+  return "name = \"suite\"\nbudget_per_dimension = 100\nrepetitions = 2\nsolvers = [\"mc\"]\n"
+         "targets = \"bbob\"\n[suite]\nname = \"bbob\"\nfunctions = [1, 15]\ndimensions = [" +
+         dimensions + "]\ninstances = [1, 2]\n";
+}
+
+TEST(Merge, PartsOfASuiteByDimensionGiveTheWholeSuite) {
+  const ResultSet whole = run_text(suite_text("2, 3"));
+  const ResultSet low = run_text(suite_text("2"));
+  const ResultSet high = run_text(suite_text("3"));
+  // Given high dimension first: the merged campaign still takes the suite's order.
+  const ResultSet merged = merge_results({{"high", high}, {"low", low}});
+  EXPECT_EQ(identity_json(merged.campaign), identity_json(whole.campaign));
+  EXPECT_EQ(untimed(merged.trials), untimed(whole.trials));
+}
+
 TEST(Merge, OverlappingIdenticalTrialsAreKeptOnce) {
   const ResultSet whole = run_text(campaign_text(kProblems, kSolvers));
   const ResultSet part = run_text(campaign_text(R"("rastrigin-2")", R"("mc")"));
