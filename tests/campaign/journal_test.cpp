@@ -74,8 +74,10 @@ TEST(OutputFolder, HeldLockRefusesTheRunAtOnce) {
 TEST(OutputFolder, SecondConcurrentRunIsRefusedAndTheFirstCompletes) {
   TemporaryDirectory dir("concurrent");
   // Large journal lines (2000 recorded points each): the case where two writers interleaved.
+  // The budget keeps the first run busy for seconds, so that it still holds the folder when the
+  // second one starts, even on a loaded machine.
   std::ofstream(dir.path / "big.toml") << R"(name = "big"
-budget = 4000
+budget = 400000
 repetitions = 6
 record_points = 2000
 problems = ["robot-apr20-case1", "sphere-10"]
