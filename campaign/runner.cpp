@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -221,6 +222,43 @@ JournalContents read_journal(const std::filesystem::path& path, const nlohmann::
   return contents;
 }
 
+// OUT/machines.jsonl: one description per host that has run trials into OUT, each once, so
+// that a campaign resumed elsewhere still describes every host its trials ran on. Appends the
+// descriptions of `current` not in it yet; returns them all. A damaged line is skipped.
+std::vector<nlohmann::json> record_machines(const std::filesystem::path& path,
+                                            const std::vector<nlohmann::json>& current,
+                                            const std::function<void(const std::string&)>& warn) {
+  std::vector<nlohmann::json> machines;
+  if (std::filesystem::exists(path)) {
+    std::istringstream in(read_file(path));
+    std::string line;
+    for (std::size_t number = 1; std::getline(in, line); ++number) {
+      try {
+        const auto machine = nlohmann::json::parse(line);
+        if (!machine.is_object()) throw std::invalid_argument("not an object");
+        machines.push_back(machine);
+      } catch (const std::exception&) {
+        warn(path.string() + ":" + std::to_string(number) +
+             ": not a host description (a JSON object); it is skipped");
+      }
+    }
+  }
+  std::string added;
+  for (const auto& machine : current) {
+    if (std::find(machines.begin(), machines.end(), machine) != machines.end()) continue;
+    added += machine.dump() + "\n";
+    machines.push_back(machine);
+  }
+  if (!added.empty()) {
+    const Descriptor file(::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644));
+    if (file.get() < 0)
+      throw std::runtime_error(path.string() + ": cannot be opened for appending (" +
+                               errno_text(errno) + ")");
+    append_line(file.get(), added, path);
+  }
+  return machines;
+}
+
 Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& solver,
                 std::size_t solver_index, std::uint64_t repetition) {
   const SolverEntry& entry = spec.solvers[solver_index];
@@ -245,15 +283,7 @@ Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& 
 
 }  // namespace
 
-std::string trial_identity(const std::string& problem, const std::string& label,
-                           std::uint64_t repetition, std::uint64_t seed) {
-  return problem + '\n' + label + '\n' + std::to_string(repetition) + '\n' + std::to_string(seed);
-}
-
-CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-
+std::vector<std::unique_ptr<Solver>> build_checked_solvers(CampaignSpec& spec) {
   // Build everything first, and check every pair, so that a bad campaign fails before any trial.
   std::vector<std::size_t> dimensions;
   for (const auto& id : spec.problems)
@@ -271,9 +301,28 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
                                     ": " + *refused);
   if (spec.trial_count() == 0)
     throw std::invalid_argument("campaign '" + spec.name + "' has no trials");
+  return solvers;
+}
+
+Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& solver,
+                std::size_t trial_index) {
+  const TrialKey key = trial_key(spec, trial_index);
+  return run_trial(spec, problem, solver, key.solver_index, spec.repetitions[key.repetition_index]);
+}
+
+std::string trial_identity(const std::string& problem, const std::string& label,
+                           std::uint64_t repetition, std::uint64_t seed) {
+  return problem + '\n' + label + '\n' + std::to_string(repetition) + '\n' + std::to_string(seed);
+}
+
+CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+
+  std::vector<std::unique_ptr<Solver>> solvers = build_checked_solvers(spec);
   const unsigned jobs =
       options.jobs != 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-  spec.jobs = jobs;
+  spec.jobs = jobs + static_cast<unsigned>(options.run_remote ? options.remote_slots : 0);
 
   CampaignRun outcome;
   outcome.total = spec.trial_count();
@@ -320,6 +369,10 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
     throw std::runtime_error(outcome.journal.string() + ": cannot be opened for appending (" +
                              errno_text(errno) + ")");
   if (!journal.has_header) append_line(journal_file->get(), header.dump() + "\n", outcome.journal);
+  const std::string host = host_name();
+  const std::vector<nlohmann::json> machines = record_machines(
+      options.out_dir / "machines.jsonl",
+      options.machines.empty() ? std::vector{host_description()} : options.machines, warn);
 
   std::mutex mutex;  // guards done, the journal, the counters and progress
   std::size_t finished = outcome.resumed;
@@ -329,7 +382,8 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   if (options.progress) options.progress({finished, outcome.total, outcome.resumed, 0.0, nullptr});
 
-  auto worker = [&] {
+  // remote_slot: nullopt for a thread of this process, else the slot handed to run_remote.
+  auto worker = [&](std::optional<std::size_t> remote_slot) {
     std::vector<std::optional<Problem>> problems(spec.problems.size());  // one copy per thread
     try {
       while (!stopping.load() && !(options.stop != nullptr && options.stop->load())) {
@@ -337,10 +391,17 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
         if (slot >= pending.size()) break;
         const std::size_t index = pending[slot];
         const TrialKey key = trial_key(spec, index);
-        auto& problem = problems[key.problem_index];
-        if (!problem) problem = make_problem(spec.problems[key.problem_index]);
-        Trial trial = run_trial(spec, *problem, *solvers[key.solver_index], key.solver_index,
-                                spec.repetitions[key.repetition_index]);
+        Trial trial;
+        if (remote_slot) {
+          trial = options.run_remote(*remote_slot, index);
+        } else {
+          auto& problem = problems[key.problem_index];
+          if (!problem) problem = make_problem(spec.problems[key.problem_index]);
+          trial = run_trial(spec, *problem, *solvers[key.solver_index], key.solver_index,
+                            spec.repetitions[key.repetition_index]);
+          trial.host = host;
+          trial.rank = options.rank;
+        }
         const std::string line = to_json(trial).dump() + "\n";
         std::lock_guard guard(mutex);
         append_line(journal_file->get(), line, outcome.journal);
@@ -362,13 +423,17 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
   const std::size_t thread_count =
       std::min<std::size_t>(jobs, std::max<std::size_t>(1, pending.size()));
   for (std::size_t t = 0; t < thread_count; ++t)
-    threads.emplace_back(worker);
+    threads.emplace_back(worker, std::nullopt);
+  if (options.run_remote)
+    for (std::size_t slot = 0; slot < std::min(options.remote_slots, pending.size()); ++slot)
+      threads.emplace_back(worker, slot);
   for (auto& thread : threads)
     thread.join();
   journal_file.reset();
   if (failure) std::rethrow_exception(failure);
 
   outcome.results.campaign = spec;
+  outcome.results.machines = machines;
   for (auto& trial : done)
     if (trial) outcome.results.trials.push_back(std::move(*trial));
   // A stop asked for while the last trials ran is honoured too: the results are not written.

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <gfo/campaign/analysis.hpp>
+#include <gfo/campaign/machine.hpp>
 #include <gfo/report/value_format.hpp>
 
 namespace gfo::report {
@@ -373,6 +374,11 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
   c.budget = base.campaign.budget;
   c.machine_differences = machine_differences(base.machine, next.machine);
   c.times_compared = c.machine_differences.empty() || options.compare_times_across_machines;
+  // Timings of one set that ran on several machines do not compare.
+  if (const auto mixed = campaign::mixed_machines_warning(base))
+    c.notes.push_back("BASE (" + c.base_source + "): " + *mixed);
+  if (const auto mixed = campaign::mixed_machines_warning(next))
+    c.notes.push_back("NEW (" + c.new_source + "): " + *mixed);
 
   const campaign::Analysis base_analysis = campaign::analyze(base);
   const campaign::Analysis new_analysis = campaign::analyze(next);

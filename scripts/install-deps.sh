@@ -11,6 +11,8 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-scipy
   libcpp-httplib-dev
 )
+# gfobench run across MPI ranks (mpirun, srun) and its tests.
+packages+=(libopenmpi-dev openmpi-bin)
 # The report test opens the HTML report in a real browser.
 if [[ "${GFO_WITH_BROWSER:-0}" == 1 ]]; then packages+=(chromium); fi
 # The studio's browser test drives chromium with puppeteer-core, installed by npm (any node

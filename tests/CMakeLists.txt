@@ -46,7 +46,7 @@ if(TARGET problem_benchmark)
   add_test(NAME solver_benchmark_smoke COMMAND solver_benchmark --benchmark_min_time=0.001
     "--benchmark_filter=-overhead/(nlopt-bobyqa|nlopt-cobyla|nlopt-mlsl-lds)/sphere-40")
 endif()
-gfo_test(test_campaign campaign/analysis_test.cpp campaign/campaign_file_test.cpp campaign/coco_protocol_test.cpp campaign/bbob_analysis_test.cpp campaign/results_test.cpp campaign/runner_test.cpp campaign/statistics_test.cpp campaign/journal_test.cpp)
+gfo_test(test_campaign campaign/analysis_test.cpp campaign/campaign_file_test.cpp campaign/coco_protocol_test.cpp campaign/bbob_analysis_test.cpp campaign/results_test.cpp campaign/runner_test.cpp campaign/statistics_test.cpp campaign/journal_test.cpp campaign/merge_test.cpp)
 target_link_libraries(test_campaign PRIVATE gfobench::campaign)
 target_compile_definitions(test_campaign PRIVATE GFOBENCH_BINARY="$<TARGET_FILE:gfobench>"
   GFO_BASELINE_RESULTS="${PROJECT_SOURCE_DIR}/results/baseline-default/results.json")
@@ -113,3 +113,17 @@ add_test(NAME bbob_campaign_exports COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export/b
   ${CMAKE_CURRENT_BINARY_DIR}/bbob_campaign_exports)
 # The teaching page's server and page (studio/).
 add_subdirectory(studio)
+# gfobench run under mpirun, only where MPI is found: the trials of 1, 2 and 3 ranks are those
+# of one process; a killed job, or one rank killed, resumes; a bad campaign is reported once.
+# Ranks are oversubscribed (the 2-core CI machine runs 3); one such test at a time.
+if(GFO_MPI AND MPIEXEC_EXECUTABLE)
+  find_program(GFO_TEST_PYTHON3 NAMES python3 REQUIRED)
+  foreach(check "same;1;2" "same;2;1" "same;3;2" "resume" "rank-dies" "bad-campaign")
+    string(REPLACE ";" "_" name "mpi_run_${check}")
+    add_test(NAME ${name}
+      COMMAND ${GFO_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/campaign/mpi_run_test.py
+        $<TARGET_FILE:gfobench> ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/${name}
+        ${check})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300 RESOURCE_LOCK gfo_mpi LABELS mpi)
+  endforeach()
+endif()
