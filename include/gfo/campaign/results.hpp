@@ -73,7 +73,8 @@ ResultSet result_set_from_json(const nlohmann::json& json, const std::string& so
 // result_set_from_json (and so load_results) also checks that the set is consistent, and
 // names the trial (index, problem, solver, seed, repetition) and what was expected otherwise:
 // - the campaign's name is not empty; its targets are finite, under non-empty problem ids;
-// - per trial: evaluations <= budget <= the campaign's budget (without budget_per_dimension); wall_seconds, cpu_seconds and
+// - per trial: evaluations <= budget <= the campaign's budget (without budget_per_dimension);
+// wall_seconds, cpu_seconds and
 //   objective_seconds finite and >= 0; best_f not NaN; trace evaluations increasing within
 //   1..evaluations and its best_f non-increasing (best so far); evaluations_to_target finite
 //   targets, each hit within 1..evaluations or null;
