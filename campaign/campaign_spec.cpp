@@ -1,7 +1,10 @@
 #include <gfo/campaign/campaign_spec.hpp>
 
 #include <stdexcept>
+#include <type_traits>
+#include <vector>
 
+#include <gfo/common/json_number.hpp>
 #include <gfo/solvers/random.hpp>
 
 namespace gfo::campaign {
@@ -69,12 +72,28 @@ nlohmann::json solver_json(const SolverEntry& solver) {
 }
 
 template <typename T>
+constexpr bool is_list_of_whole_numbers = false;
+template <typename T>
+constexpr bool is_list_of_whole_numbers<std::vector<T>> = std::is_integral_v<T>;
+
+template <typename T>
 T field(const nlohmann::json& json, const char* name, const char* expected) {
   if (!json.contains(name))
     throw std::invalid_argument("campaign: field '" + std::string(name) + "' is missing");
   try {
-    return json.at(name).get<T>();
-  } catch (const nlohmann::json::exception&) {
+    const auto& value = json.at(name);
+    if constexpr (std::is_integral_v<T>) {
+      return whole_number<T>(value, "campaign: field '" + std::string(name) + "'");
+    } else if constexpr (is_list_of_whole_numbers<T>) {
+      if (!value.is_array()) throw std::invalid_argument("not a list");
+      T numbers;
+      for (const auto& number : value)
+        numbers.push_back(whole_number<typename T::value_type>(number, name));
+      return numbers;
+    } else {
+      return value.get<T>();
+    }
+  } catch (const std::exception&) {
     throw std::invalid_argument("campaign: field '" + std::string(name) + "' is " +
                                 json.at(name).dump() + "; expected " + expected);
   }
@@ -144,8 +163,13 @@ CampaignSpec campaign_from_json(const nlohmann::json& json) {
                                                                    "an object of lists of numbers");
   if (json.contains("max_wall_seconds") && !json.at("max_wall_seconds").is_null())
     spec.max_wall_seconds = field<double>(json, "max_wall_seconds", "a number or null");
-  spec.record_points = json.value("record_points", std::size_t{0});
-  spec.jobs = json.value("jobs", 0u);
+  spec.record_points =
+      json.contains("record_points")
+          ? whole_number<std::size_t>(json.at("record_points"), "campaign: field 'record_points'")
+          : 0;
+  spec.jobs = json.contains("jobs")
+                  ? whole_number<unsigned>(json.at("jobs"), "campaign: field 'jobs'")
+                  : 0u;
   if (json.contains("budget_per_dimension"))
     spec.budget_per_dimension =
         field<std::uint64_t>(json, "budget_per_dimension", "a whole number");

@@ -1,4 +1,5 @@
 #include <gfo/campaign/mpi_runner.hpp>
+#include <gfo/common/json_number.hpp>
 
 // MPI's C API alone: no C++ bindings (deprecated, and a library of their own to link).
 #define OMPI_SKIP_MPICXX 1
@@ -160,7 +161,7 @@ CampaignRun lead(const Session& session, CampaignSpec spec, const RunnerOptions&
         lead_options.machines.end())
       lead_options.machines.push_back(info.at("machine"));
     if (rank == 0) continue;
-    const unsigned jobs = info.at("jobs").get<unsigned>();
+    const unsigned jobs = whole_number<unsigned>(info.at("jobs"), "jobs");
     for (unsigned tag = 0; tag < jobs; ++tag) {
       slot_of[{rank, static_cast<int>(tag)}] = slots.size();
       slots.push_back({rank, static_cast<int>(tag), std::nullopt});

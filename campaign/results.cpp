@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include <gfo/common/files.hpp>
+#include <gfo/common/json_number.hpp>
 #include <gfo/solvers/result_json.hpp>
 
 namespace gfo::campaign {
@@ -135,16 +136,17 @@ Trial trial_from_json(const nlohmann::json& json) {
     trial.label = json.at("solver").get<std::string>();
     trial.solver_id = json.at("solver_id").get<std::string>();
     trial.run.solver = trial.solver_id;
-    trial.repetition = json.at("repetition").get<std::uint64_t>();
+    trial.repetition = whole_number<std::uint64_t>(json.at("repetition"), "repetition");
     for (const auto& hit : json.at("evaluations_to_target")) {
       TargetHit parsed;
       parsed.target = hit.at("target").get<double>();
       if (!hit.at("evaluations").is_null())
-        parsed.evaluations = hit.at("evaluations").get<std::uint64_t>();
+        parsed.evaluations =
+            whole_number<std::uint64_t>(hit.at("evaluations"), "a target hit's evaluations");
       trial.evaluations_to_target.push_back(parsed);
     }
     if (json.contains("host")) trial.host = json.at("host").get<std::string>();
-    if (json.contains("rank")) trial.rank = json.at("rank").get<int>();
+    if (json.contains("rank")) trial.rank = whole_number<int>(json.at("rank"), "rank");
   } catch (const nlohmann::json::exception& error) {
     throw std::invalid_argument(describe_json_error(error));
   }

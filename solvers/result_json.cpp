@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <gfo/common/json_number.hpp>
 namespace gfo {
 
 namespace {
@@ -43,9 +44,9 @@ RunResult run_result_from_json(const nlohmann::json& json) {
   RunResult r;
   r.problem = json.at("problem").get<std::string>();
   r.solver = json.at("solver").get<std::string>();
-  r.seed = json.at("seed").get<std::uint64_t>();
-  r.budget = json.at("budget").get<std::uint64_t>();
-  r.evaluations = json.at("evaluations").get<std::uint64_t>();
+  r.seed = whole_number<std::uint64_t>(json.at("seed"), "seed");
+  r.budget = whole_number<std::uint64_t>(json.at("budget"), "budget");
+  r.evaluations = whole_number<std::uint64_t>(json.at("evaluations"), "evaluations");
   r.best_f = number_or_infinity(json.at("best_f"));
   r.best_x = json.at("best_x").get<std::vector<double>>();
   r.termination = termination_from_string(json.at("termination").get<std::string>());
@@ -54,7 +55,8 @@ RunResult run_result_from_json(const nlohmann::json& json) {
   r.cpu_seconds = json.at("cpu_seconds").get<double>();
   r.objective_seconds = json.at("objective_seconds").get<double>();
   for (const auto& point : json.at("trace"))
-    r.trace.push_back({point.at(0).get<std::uint64_t>(), point.at(1).get<double>()});
+    r.trace.push_back({whole_number<std::uint64_t>(point.at(0), "a trace point's evaluations"),
+                       point.at(1).get<double>()});
   if (json.contains("sampled_points"))
     r.sampled_points = json.at("sampled_points").get<std::vector<std::vector<double>>>();
   return r;
