@@ -228,6 +228,26 @@ TEST_F(ResultsChecks, TracesOutOfOrder) {
   EXPECT_EQ(error_of(json), "");
 }
 
+// Whole-number fields holding a float, a negative or a value beyond 64 bits are refused with the
+// field's name (converting them is undefined behaviour; a fuzzed input found 2.66669e+24).
+TEST_F(ResultsChecks, WholeNumbersThatAreNot) {
+  for (const char* name : {"repetition", "evaluations", "seed", "budget"}) {
+    for (const nlohmann::json& bad :
+         {nlohmann::json(2.66669e+24), nlohmann::json(-3), nlohmann::json(1.5)}) {
+      nlohmann::json json = valid;
+      json["trials"][1][name] = bad;
+      EXPECT_TRUE(Holds(error_of(json), std::string(name) + " is " + bad.dump(),
+                        "expected a whole number in [0, 18446744073709551615]"));
+    }
+  }
+  nlohmann::json json = valid;
+  json["trials"][0]["trace"] = {{1e30, 50.0}};
+  EXPECT_TRUE(Holds(error_of(json), "a trace point's evaluations is 1e+30"));
+  json = valid;
+  json["trials"][0]["rank"] = 1e10;  // beyond int
+  EXPECT_TRUE(Holds(error_of(json), "rank is 10000000000.0", "expected a whole number"));
+}
+
 TEST_F(ResultsChecks, TargetHitsWithinTheTrial) {
   nlohmann::json json = valid;
   json["trials"][0]["evaluations_to_target"][0]["evaluations"] = 500;
