@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The speed-up of gfobench run across MPI ranks: bench/mpi_speedup.toml (72 trials of unequal
+# The speed-up of gfobench run across MPI ranks: campaigns/mpi-speedup.toml (72 trials of unequal
 # cost) under mpirun -np 1 and -np 2, one thread per rank, REPEATS times each, alternating.
 # Prints each run's wall time (the whole mpirun command, start-up included) with the load
 # average before it, then the medians and their ratio. Timings need idle cores: check the load.
@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 gfobench=$(realpath "${1:-build/cli/gfobench}")
 repeats=${2:-3}
-campaign=$(realpath bench/mpi_speedup.toml)
+campaign=$(realpath campaigns/mpi-speedup.toml)
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 mpirun=(mpirun --oversubscribe)
