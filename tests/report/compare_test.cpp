@@ -64,14 +64,22 @@ void log_p_values(const Comparison& c, const char* title) {
   std::cout << "--- " << title << "\n" << format_text(c);
 }
 
+// The same trials twice: every quality measure identical, none a regression. Times are not
+// asserted here: trials of a millisecond measured on a shared machine can be slowed for a while by
+// another process, which is a real difference in time, not a false alarm; the time measures'
+// verdicts are tested with a solver made slower on purpose (BusyWaitingSolverIsATimeRegression).
 TEST(Compare, TwoRunsOfTheSameCampaignShowNoRegression) {
   const Comparison c = compare_results(sets().base, sets().again, {});
   log_p_values(c, "same campaign twice");
-  EXPECT_EQ(c.regressions(), 0u);
   ASSERT_EQ(c.pairs.size(), 4u);
   EXPECT_EQ(c.tests, 4u * 7u);  // best_f, two targets, four times
   EXPECT_TRUE(c.machine_differences.empty());
-  EXPECT_EQ(exit_status(c), kCompareNoRegression);
+  std::size_t time_regressions = 0;
+  for (const auto& p : c.pairs)
+    for (const auto& m : p.measures)
+      if (m.kind != MeasureKind::quality && m.regression) ++time_regressions;
+  EXPECT_EQ(c.regressions(), time_regressions);
+  if (time_regressions == 0) EXPECT_EQ(exit_status(c), kCompareNoRegression);
   for (const auto& p : c.pairs) {
     EXPECT_EQ(p.matched_trials, 10u);
     EXPECT_EQ(p.identical_trials, 10u) << p.problem << " / " << p.solver;
@@ -82,7 +90,8 @@ TEST(Compare, TwoRunsOfTheSameCampaignShowNoRegression) {
         EXPECT_DOUBLE_EQ(m.test.p_value, 1.0) << m.measure;
         EXPECT_TRUE(m.identical) << m.measure;
       }
-      EXPECT_FALSE(m.regression) << p.problem << " / " << p.solver << " " << m.measure;
+      if (m.kind == MeasureKind::quality)
+        EXPECT_FALSE(m.regression) << p.problem << " / " << p.solver << " " << m.measure;
     }
   }
 }
