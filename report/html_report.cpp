@@ -88,7 +88,8 @@ struct Layout {
   std::vector<std::string> problems;
   std::vector<std::string> solvers;
   std::map<std::pair<std::string, std::string>, Trials> trials;
-  std::map<std::string, std::string> styles;  // label -> gnuplot_style, the same in every plot
+  std::map<std::string, SeriesStyle> series;  // label -> its colour and dash, in every plot
+  std::map<std::string, std::string> styles;  // label -> gnuplot_style of series
 };
 
 Layout layout_of(const campaign::ResultSet& results) {
@@ -97,8 +98,10 @@ Layout layout_of(const campaign::ResultSet& results) {
   layout.problems = layout.analysis.problems;
   layout.solvers = layout.analysis.solvers;
   const std::vector<SeriesStyle> styles = solver_styles(layout.solvers);
-  for (std::size_t i = 0; i < layout.solvers.size(); ++i)
+  for (std::size_t i = 0; i < layout.solvers.size(); ++i) {
+    layout.series[layout.solvers[i]] = styles[i];
     layout.styles[layout.solvers[i]] = gnuplot_style(styles[i]);
+  }
   for (const auto& group : layout.analysis.groups)
     layout.trials[{group.problem, group.solver}] = group.trials;
   return layout;
@@ -241,10 +244,21 @@ std::string precision_text(double precision) {
   return format_real(precision);
 }
 
+// A solver's style in this report; a label the layout lacks gets its own (solver_style).
+SeriesStyle series_of(const Layout& layout, const std::string& label) {
+  const auto found = layout.series.find(label);
+  return found != layout.series.end() ? found->second : solver_style(label);
+}
+
+// Wide enough that the plot keeps its width beside a legend of two columns.
+int bbob_plot_width(std::size_t series) {
+  return series > 12 ? 900 : 640;
+}
+
 // COCO's runtime ECDF of every solver over `functions` in dimension `dimension`.
-std::string bbob_ecdf_plot(Plotter& plotter, const campaign::BbobAnalysis& bbob,
-                           const std::vector<int>& functions, std::size_t dimension,
-                           std::uint64_t budget, const std::string& name,
+std::string bbob_ecdf_plot(Plotter& plotter, const Layout& layout,
+                           const campaign::BbobAnalysis& bbob, const std::vector<int>& functions,
+                           std::size_t dimension, std::uint64_t budget, const std::string& name,
                            const std::string& title) {
   const auto grid = per_dimension_grid(budget, dimension);
   std::ostringstream data;
@@ -267,14 +281,15 @@ std::string bbob_ecdf_plot(Plotter& plotter, const campaign::BbobAnalysis& bbob,
       "\nset title " + gnuplot_string(title) + "\nplot ";
   for (std::size_t i = 0; i < labels.size(); ++i)
     script += (i ? ", " : "") + std::string("datafile index ") + std::to_string(i) +
-              " using 1:2 with steps lw 2 lc " + std::to_string(i % 8 + 1) + " dt " +
-              std::to_string(i / 8 + 1) + " title " + gnuplot_string(labels[i]);
-  return plotter.plot(name, data.str(), script + "\n", 640, 420);
+              " using 1:2 with steps lw 2" + gnuplot_style(series_of(layout, labels[i])) +
+              " title " + gnuplot_string(labels[i]);
+  return plotter.plot(name, data.str(), script + "\n", bbob_plot_width(labels.size()), 420);
 }
 
 // ERT / D against D for one function: per solver, at the easy and the final precision.
-std::string bbob_ert_plot(Plotter& plotter, const campaign::BbobAnalysis& bbob, int function,
-                          std::size_t easy, std::size_t final, const std::string& name) {
+std::string bbob_ert_plot(Plotter& plotter, const Layout& layout,
+                          const campaign::BbobAnalysis& bbob, int function, std::size_t easy,
+                          std::size_t final, const std::string& name) {
   std::ostringstream data;
   std::vector<std::string> labels;
   bool any = false;
@@ -311,20 +326,23 @@ std::string bbob_ert_plot(Plotter& plotter, const campaign::BbobAnalysis& bbob, 
     script += "set yrange [1:10]\nset label 1 'no target reached' at graph 0.5, 0.5 center\n";
   script += "plot ";
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    // gnuplot's default colours repeat after 8: the point type tells the ninth from the first.
-    const std::string color = " lc " + std::to_string(i % 8 + 1);
-    const std::string point = i < 8 ? " pt 7" : " pt 5";
+    // The solver's colour of every plot; its dash as the point type (the dashes tell the
+    // precisions apart here).
+    const SeriesStyle style = series_of(layout, labels[i]);
+    const std::string color = " lc rgb '" + style.colour + "'";
+    const std::string point =
+        " pt " + std::to_string(std::array{7, 5, 9, 13}[(style.dash - 1) % 4]);
     script += (i ? ", " : "") + std::string("datafile index ") + std::to_string(i) +
               " using 1:3 with linespoints lw 2" + point + color + " title " +
               gnuplot_string(labels[i]) + ", datafile index " + std::to_string(i) +
               " using 1:2 with linespoints dt 2 pt 6" + color + " notitle";
   }
-  return plotter.plot(name, data.str(), script + "\n", 640, 420);
+  return plotter.plot(name, data.str(), script + "\n", bbob_plot_width(labels.size()), 420);
 }
 
 // The BBOB section: COCO's views first (ECDFs per dimension over every function and per
 // function group, ERT / D against D per function).
-std::string bbob_section(Plotter& plotter, const campaign::BbobAnalysis& bbob,
+std::string bbob_section(Plotter& plotter, const Layout& layout, const campaign::BbobAnalysis& bbob,
                          const campaign::CampaignSpec& spec) {
   std::string body = "<h2 id=\"bbob\">COCO's BBOB view</h2>\n<p>" +
                      std::to_string(bbob.functions.size()) + " functions in dimensions ";
@@ -343,8 +361,8 @@ std::string bbob_section(Plotter& plotter, const campaign::BbobAnalysis& bbob,
     const std::string d = std::to_string(dimension);
     const std::uint64_t budget = campaign::trial_budget(spec, dimension);
     const std::string plot =
-        bbob_ecdf_plot(plotter, bbob, bbob.functions, dimension, budget, "bbob-ecdf-all-" + d + "d",
-                       "all functions, " + d + "-D");
+        bbob_ecdf_plot(plotter, layout, bbob, bbob.functions, dimension, budget,
+                       "bbob-ecdf-all-" + d + "d", "all functions, " + d + "-D");
     if (!plot.empty()) body += image(plot, "runtime ECDF over all functions, " + d + "-D");
   }
   body += "<h3>Runtime ECDFs per function group</h3>\n";
@@ -356,9 +374,9 @@ std::string bbob_section(Plotter& plotter, const campaign::BbobAnalysis& bbob,
     if (present.empty()) continue;
     for (const std::size_t dimension : bbob.dimensions) {
       const std::string d = std::to_string(dimension);
-      const std::string plot =
-          bbob_ecdf_plot(plotter, bbob, present, dimension, campaign::trial_budget(spec, dimension),
-                         "bbob-ecdf-" + group.name + "-" + d + "d", group.title + ", " + d + "-D");
+      const std::string plot = bbob_ecdf_plot(
+          plotter, layout, bbob, present, dimension, campaign::trial_budget(spec, dimension),
+          "bbob-ecdf-" + group.name + "-" + d + "d", group.title + ", " + d + "-D");
       if (!plot.empty()) body += image(plot, group.title + ", " + d + "-D");
     }
   }
@@ -372,7 +390,7 @@ std::string bbob_section(Plotter& plotter, const campaign::BbobAnalysis& bbob,
     }
   body += "<h3>ERT / dimension against dimension</h3>\n";
   for (const int function : bbob.functions)
-    body += image(bbob_ert_plot(plotter, bbob, function, easy, final,
+    body += image(bbob_ert_plot(plotter, layout, bbob, function, easy, final,
                                 "bbob-ert-f" + std::to_string(function)),
                   "f" + std::to_string(function) + ": ERT / D against D");
   return body;
@@ -709,7 +727,7 @@ ReportOutput write_report(const campaign::ResultSet& results, const ReportOption
   // replaces their sections (hundreds of instances would give hundreds of plots).
   std::set<std::string> pooled;
   if (const auto bbob = campaign::analyze_bbob(results, layout.analysis)) {
-    body += bbob_section(plotter, *bbob, spec);
+    body += bbob_section(plotter, layout, *bbob, spec);
     for (const auto& group : layout.analysis.groups)
       if (campaign::bbob_problem_key(group.problem) &&
           group.targets.size() == bbob->precisions.size())
