@@ -79,7 +79,10 @@ ResultSet merge_results(const std::vector<NamedResults>& sets) {
     return set.machine.is_object() ? set.machine.value("executable_fingerprint", nlohmann::json())
                                    : nlohmann::json();
   };
-  for (const auto& [source, results] : sets) {
+  for (const auto& part : sets) {
+    // Named references, not a structured binding: the lambdas below capture them.
+    const std::string& source = part.source;
+    const ResultSet& results = part.results;
     const CampaignSpec& spec = results.campaign;
     campaign.file += " " + source;
     const auto mismatch = [&](const std::string& what, const nlohmann::json& theirs,
