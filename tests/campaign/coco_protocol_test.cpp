@@ -76,10 +76,11 @@ instances = [3]
     // of ten are exact.
     const double expected = std::pow(10.0, 2.0 - 0.2 * static_cast<double>(i));
     EXPECT_NEAR(spec.target_precisions[i], expected, 1e-14 * expected) << i;
-    if (i % 5 == 0)
+    if (i % 5 == 0) {
       EXPECT_EQ(spec.target_precisions[i],
                 std::stod("1e" + std::to_string(2 - static_cast<int>(i) / 5)))
           << i;
+    }
   }
   EXPECT_EQ(spec.target_precisions.front(), 100.0);
   EXPECT_EQ(spec.target_precisions[10], 1.0);

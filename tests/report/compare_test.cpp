@@ -79,7 +79,9 @@ TEST(Compare, TwoRunsOfTheSameCampaignShowNoRegression) {
     for (const auto& m : p.measures)
       if (m.kind != MeasureKind::quality && m.regression) ++time_regressions;
   EXPECT_EQ(c.regressions(), time_regressions);
-  if (time_regressions == 0) EXPECT_EQ(exit_status(c), kCompareNoRegression);
+  if (time_regressions == 0) {
+    EXPECT_EQ(exit_status(c), kCompareNoRegression);
+  }
   for (const auto& p : c.pairs) {
     EXPECT_EQ(p.matched_trials, 10u);
     EXPECT_EQ(p.identical_trials, 10u) << p.problem << " / " << p.solver;
@@ -90,8 +92,9 @@ TEST(Compare, TwoRunsOfTheSameCampaignShowNoRegression) {
         EXPECT_DOUBLE_EQ(m.test.p_value, 1.0) << m.measure;
         EXPECT_TRUE(m.identical) << m.measure;
       }
-      if (m.kind == MeasureKind::quality)
+      if (m.kind == MeasureKind::quality) {
         EXPECT_FALSE(m.regression) << p.problem << " / " << p.solver << " " << m.measure;
+      }
     }
   }
 }
@@ -177,10 +180,10 @@ TEST(Compare, JsonAndMarkdownCarryTheVerdict) {
 // trials, failures. No targets: the measures are best_f and the four times.
 struct Synthetic {
   std::vector<double> best_f;
-  std::vector<double> wall_seconds;  // empty: 1 + i / 100 for trial i
+  std::vector<double> wall_seconds{};  // empty: 1 + i / 100 for trial i
   nlohmann::json machine = {{"cpu_model", "CPU A"}, {"cores", 8}, {"compiler", "GCC 12.2.0"}};
   std::uint64_t first_seed = 1000;
-  std::vector<std::size_t> failed;  // trials that end with Termination::failed
+  std::vector<std::size_t> failed{};  // trials that end with Termination::failed
 };
 
 campaign::ResultSet make(const Synthetic& setup) {
