@@ -38,6 +38,10 @@ target_compile_features(gfo_pagmo_adapter PRIVATE cxx_std_20)
 # scripts/check-determinism.sh gives x86-64-v2 and -v3) does not reach pagmo's headers either.
 target_compile_options(gfo_pagmo_adapter PRIVATE -Wall -Wextra -ffp-contract=off -march=x86-64
   -mtune=generic)
+# pagmo's library was built trusting glibc's malloc to align Eigen's storage (Eigen's default on
+# x86-64); Eigen stops trusting it under AddressSanitizer, and then frees pagmo's matrices with
+# its own aligned free. Say what the library assumed, so that both sides agree in every build.
+target_compile_definitions(gfo_pagmo_adapter PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 target_include_directories(gfo_pagmo_adapter PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(gfo_pagmo_adapter PRIVATE Pagmo::pagmo)
 target_sources(gfo_solvers PRIVATE pagmo_solver.cpp)
