@@ -10,24 +10,12 @@
 #include <gfo/campaign/results.hpp>
 #include <gfo/problems/registry.hpp>
 
+#include "tests/campaign/campaign_file_errors.hpp"
+
 namespace gfo::campaign {
 namespace {
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_campaign(text, "bad.toml");
-  } catch (const CampaignFileError& error) {
-    return error.what();
-  }
-  return "";
-}
-
-#define EXPECT_REFUSED(text, line, phrase)                              \
-  do {                                                                  \
-    const std::string message = error_of(text);                         \
-    EXPECT_EQ(message.rfind("bad.toml:" #line ": ", 0), 0u) << message; \
-    EXPECT_NE(message.find(phrase), std::string::npos) << message;      \
-  } while (false)
+using testing::error_of;
 
 TEST(CocoProtocol, SuiteDefaultsAreCocosFunctionsDimensionsAndInstances) {
   const CampaignSpec spec = parse_campaign(R"(budget_per_dimension = 10
