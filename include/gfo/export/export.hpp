@@ -25,7 +25,8 @@
 // - BBOB problems: suite "BBOB", function_id F, function_name IOHexperimenter's name of fF
 //   ("Sphere", ..., "LunacekBiRastrigin"), instance K, and raw_y = f - f_opt, as IOHexperimenter's
 //   BBOB problems log it. Other problems: suite "gfobench", function ids 101, 102, ... in order
-//   of first appearance (never one of BBOB's), the id without its dimension as name, instance 1, raw_y = f.
+//   of first appearance (never one of BBOB's), the id without its dimension as name, instance 1,
+//   raw_y = f.
 //
 // COCO (COCO 2.6's bbob logger, data format "bbob-new2", read by cocopp 2.6):
 // - BBOB problems only (others are left out with a note). Per (solver, function)
