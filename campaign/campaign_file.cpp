@@ -228,8 +228,10 @@ SuiteSpec read_suite(const Reader& reader, const toml::node& node) {
                            "\"; expected \"bbob\" (COCO's noiseless suite, the one suite known)");
   static const WholeSetting kFunction{"functions", 1, kBbobFunctions,
                                       "a BBOB function number from 1 to 24"};
-  static const WholeSetting kDimension{"dimensions", 2, static_cast<std::int64_t>(kMaxDimension),
-                                       "a dimension from 2 to 100000"};
+  static_assert(kBbobMaxDimension == 160, "the message of kDimension names it");
+  static const WholeSetting kDimension{"dimensions", 2,
+                                       static_cast<std::int64_t>(kBbobMaxDimension),
+                                       "a dimension from 2 to 160"};
   static const WholeSetting kInstance{"instances", 1, kBbobMaxInstance,
                                       "an instance number from 1 to 100000"};
   std::vector<std::int64_t> all_functions, default_instances;

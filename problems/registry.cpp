@@ -50,9 +50,8 @@ std::vector<ProblemFamily> build_families() {
   };
   for (int f = 1; f <= kBbobFunctions; ++f)  // COCO's BBOB suite: bbob-f1-N ... bbob-f24-N
     families.push_back(
-        {"bbob-f" + std::to_string(f), true, {2, 10}, 2, [f](std::size_t d, ParameterReader& p) {
-           return make_bbob(f, d, p);
-         }});
+        {"bbob-f" + std::to_string(f), true, {2, 10}, 2,
+         [f](std::size_t d, ParameterReader& p) { return make_bbob(f, d, p); }, kBbobMaxDimension});
   return families;
 }
 
@@ -97,11 +96,11 @@ ParsedId parse_id(std::string_view id) {
       const bool canonical = !digits.empty() && digits.front() != '0' &&
                              digits.find_first_not_of("0123456789") == std::string_view::npos;
       if (!canonical || error != std::errc() || end != digits.data() + digits.size() ||
-          dimension < family.min_dimension || dimension > kMaxDimension)
+          dimension < family.min_dimension || dimension > family.max_dimension)
         throw std::invalid_argument(
             "problem '" + std::string(base) + "': dimension '" + std::string(digits) +
             "' is not valid; expected a whole number >= " + std::to_string(family.min_dimension) +
-            ", at most " + std::to_string(kMaxDimension) +
+            ", at most " + std::to_string(family.max_dimension) +
             ", written without leading zeros or sign, as in " + family.name + "-10");
       parsed.family = &family;
       parsed.dimension = dimension;

@@ -134,9 +134,10 @@ Problem make_bbob(int function, std::size_t dimension, ParameterReader& paramete
   const std::string family = "bbob-f" + std::to_string(function);
   const long long instance = parameters.integer(
       "instance", 1, "COCO's instance number: x_opt, f_opt and rotations", 1, kBbobMaxInstance);
-  if (dimension < 2)
+  if (dimension < 2 || dimension > kBbobMaxDimension)
     throw std::invalid_argument(family + ": dimension " + std::to_string(dimension) +
-                                " is not defined; expected at least 2");
+                                " is not accepted; expected 2 to " +
+                                std::to_string(kBbobMaxDimension));
 
   const bbob::FunctionPtr f =
       bbob::make_function(bbob::make_instance(function, dimension, instance));

@@ -53,27 +53,31 @@ std::vector<double> gaussian(std::size_t n, long long seed) {
 RowMatrix rotation(long long seed, std::size_t dimension) {
   const auto d = static_cast<Eigen::Index>(dimension);
   const std::vector<double> g = gaussian(dimension * dimension, seed);
-  RowMatrix b(d, d);
+  // Column i of COCO's matrix B (B(k, i) = g[i * d + k]) is row i of `columns`, so that the
+  // loops below run along memory; the operations and their order are COCO's.
+  RowMatrix columns(d, d);
   for (Eigen::Index i = 0; i < d; ++i)
-    for (Eigen::Index j = 0; j < d; ++j)
-      b(i, j) = g[static_cast<std::size_t>(j * d + i)];
+    for (Eigen::Index k = 0; k < d; ++k)
+      columns(i, k) = g[static_cast<std::size_t>(i * d + k)];
   // Modified Gram-Schmidt on the columns, summed in index order as COCO does.
   for (Eigen::Index i = 0; i < d; ++i) {
+    double* const bi = &columns(i, 0);
     for (Eigen::Index j = 0; j < i; ++j) {
+      const double* const bj = &columns(j, 0);
       double product = 0.0;
       for (Eigen::Index k = 0; k < d; ++k)
-        product += b(k, i) * b(k, j);
+        product += bi[k] * bj[k];
       for (Eigen::Index k = 0; k < d; ++k)
-        b(k, i) -= product * b(k, j);
+        bi[k] -= product * bj[k];
     }
     double norm2 = 0.0;
     for (Eigen::Index k = 0; k < d; ++k)
-      norm2 += b(k, i) * b(k, i);
+      norm2 += bi[k] * bi[k];
     const double norm = std::sqrt(norm2);
     for (Eigen::Index k = 0; k < d; ++k)
-      b(k, i) /= norm;
+      bi[k] /= norm;
   }
-  return b;
+  return columns.transpose();
 }
 
 std::vector<double> optimum_location(long long seed, std::size_t dimension) {
@@ -103,12 +107,21 @@ RowMatrix rotation_scaling_rotation(const RowMatrix& r1, double base, const RowM
   Eigen::VectorXd scale(d);
   for (Eigen::Index k = 0; k < d; ++k)
     scale(k) = std::pow(base, 1.0 * static_cast<int>(k) / (static_cast<double>(d) - 1.0));
+  // m(i, j) = sum over k of (r1(i, k) * scale(k)) * r2(k, j), in k order as COCO sums it; the
+  // scaled rows of r1 and the columns of r2 are laid out along memory first.
+  RowMatrix scaled(d, d);
+  for (Eigen::Index i = 0; i < d; ++i)
+    for (Eigen::Index k = 0; k < d; ++k)
+      scaled(i, k) = r1(i, k) * scale(k);
+  const RowMatrix r2_columns = r2.transpose();
   RowMatrix m(d, d);
   for (Eigen::Index i = 0; i < d; ++i)
     for (Eigen::Index j = 0; j < d; ++j) {
+      const double* const a = &scaled(i, 0);
+      const double* const b = &r2_columns(j, 0);
       double sum = 0.0;
       for (Eigen::Index k = 0; k < d; ++k)
-        sum += r1(i, k) * scale(k) * r2(k, j);
+        sum += a[k] * b[k];
       m(i, j) = sum;
     }
   return m;

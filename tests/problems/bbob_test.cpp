@@ -455,6 +455,8 @@ TEST(Bbob, BadIdsAreRefused) {
                                                         {"bbob-f3-1", ">= 2"},
                                                         {"bbob-f3-0", ">= 2"},
                                                         {"bbob-f3", "give its dimension"},
+                                                        {"bbob-f15-161", "at most 160"},
+                                                        {"bbob-f15-100000", "at most 160"},
                                                         {"bbob-f3-10:instance=0", "instance"},
                                                         {"bbob-f3-10:instance=-2", "instance"},
                                                         {"bbob-f3-10:instance=100001", "instance"},
@@ -467,6 +469,19 @@ TEST(Bbob, BadIdsAreRefused) {
   EXPECT_THROW(bbob_function_info(25), std::invalid_argument);
   ParameterReader none({}, "test");
   EXPECT_THROW(make_bbob(3, 1, none), std::invalid_argument);
+  EXPECT_THROW(make_bbob(15, kBbobMaxDimension + 1, none), std::invalid_argument);
+}
+
+// The largest dimension accepted is a working problem: RR-6829 puts f_opt at x_opt whatever D.
+TEST(Bbob, LargestDimensionHasItsOptimumAtXopt) {
+  for (const int function : {10, 15, 24}) {
+    const Problem problem =
+        make_problem("bbob-f" + std::to_string(function) + "-" + std::to_string(kBbobMaxDimension));
+    ASSERT_EQ(problem.dimension(), kBbobMaxDimension);
+    const double at_optimum = problem.objective(problem.best_known->x);
+    EXPECT_NEAR(at_optimum, problem.best_known->value, 1e-9) << "f" << function;
+    EXPECT_GT(problem.objective(std::vector<double>(kBbobMaxDimension, 1.0)), at_optimum);
+  }
 }
 
 TEST(Bbob, InstancesDiffer) {

@@ -4,7 +4,7 @@
 // "bbob-f15-10:instance=3").
 //
 // Contract:
-// - make_bbob(F, D, parameters) is fF in dimension D >= 2 on the box [-5, 5]^D; the integer
+// - make_bbob(F, D, parameters) is fF in dimension 2 <= D <= kBbobMaxDimension on the box [-5, 5]^D; the integer
 //   parameter "instance" (1 to kBbobMaxInstance, default 1) is COCO's instance number. Instance K
 //   of fF in dimension D is the same function as instance K of COCO's `bbob` suite and of
 //   IOHexperimenter's BBOB problems: the same x_opt, f_opt and rotations, from COCO's bbob2009
@@ -21,7 +21,8 @@
 //   constant 4.2096874633 and f there, as COCO reports them, for f24 the point 1.25 sign(g)).
 // - objective and objective_batch give the same bits; neither allocates once a thread has
 //   evaluated a point of that dimension (work space is per thread).
-// - Throws std::invalid_argument for F outside 1..24, D < 2 or a bad instance.
+// - Throws std::invalid_argument for F outside 1..24, D outside 2..kBbobMaxDimension or a bad
+//   instance.
 #pragma once
 
 #include <cstddef>
@@ -36,6 +37,12 @@ inline constexpr int kBbobFunctions = 24;
 // Keeps every seed COCO derives (F + 10000 K + 1000000 + 1000 * peak) below 2^31 - 1, the
 // generator's modulus.
 inline constexpr long long kBbobMaxInstance = 100000;
+// The largest dimension accepted: four times the largest of COCO's bbob suite (40), as far as
+// its bbob-mixint suite goes. A rotated function keeps one or two full D x D rotations and
+// builds each in O(D^3) operations summed in COCO's fixed order; at 160 that is 0.2 MB and a
+// few milliseconds each, at 640 (bbob-largescale's range, reached there with block rotations,
+// another suite) it would be 3.3 MB and a second per problem.
+inline constexpr std::size_t kBbobMaxDimension = 160;
 
 struct BbobFunctionInfo {
   int number = 0;

@@ -1,7 +1,7 @@
 // The one place where problems are found by id.
 //
 // An id is a family name, with the dimension appended for scalable families ("rastrigin-10":
-// decimal digits without leading zeros, at most kMaxDimension),
+// decimal digits without leading zeros, at most the family's max_dimension),
 // optionally followed by ':' and parameters ("robot-apr20-case1:grid=37,arctan=geometric").
 // Adding a problem to gfobench: write its factory in its own file and add one line to the table
 // in registry.cpp; a program of its own registers it with register_problem().
@@ -29,6 +29,9 @@ struct ProblemFamily {
   std::size_t min_dimension = 1;               // scalable: smallest dimension accepted
   // Builds the problem; reads its parameters from `parameters` (the reader refuses the rest).
   std::function<Problem(std::size_t dimension, ParameterReader& parameters)> make;
+  // scalable: largest dimension accepted, at most kMaxDimension; lower for a family whose
+  // problems keep D x D matrices (BBOB's rotations).
+  std::size_t max_dimension = kMaxDimension;
 };
 
 const std::vector<ProblemFamily>& problem_families();
