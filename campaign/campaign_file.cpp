@@ -375,7 +375,7 @@ CampaignSpec parse_campaign(std::string_view toml_text, const std::string& sourc
     reader.fail(toml::source_region{{1, 1}, {1, 1}, {}},
                 "no 'problems'; expected problems = [\"robot-apr20-case1\", ...] or a [suite] "
                 "table");
-  std::map<std::string, std::string> given_to_id;  // ids as written -> as make_problem names them
+  std::map<std::string, std::string> given_to_id;  // ids as written -> as the registry names them
   std::map<std::string, std::optional<double>> best_known;  // per problem id
   std::size_t largest_dimension = 0;
   if (suite != nullptr) {
@@ -388,9 +388,9 @@ CampaignSpec parse_campaign(std::string_view toml_text, const std::string& sourc
     spec.problems = spec.suite->problem_ids();
     for (const auto& id : spec.problems) {
       given_to_id[id] = id;
-      const Problem problem = make_problem(id);
-      best_known[id] = problem.best_known->value;
-      largest_dimension = std::max(largest_dimension, problem.dimension());
+      const ProblemOutline problem = outline_problem(id);
+      best_known[id] = problem.best_known_value;
+      largest_dimension = std::max(largest_dimension, problem.dimension);
     }
   }
   // By reference: a copy of the list would lose the elements' lines for the messages.
@@ -403,11 +403,10 @@ CampaignSpec parse_campaign(std::string_view toml_text, const std::string& sourc
     const std::string given = reader.name(element, "problems");
     std::string id;
     try {
-      const Problem problem = make_problem(given);
+      const ProblemOutline problem = outline_problem(given);
       id = problem.id;
-      best_known[id] =
-          problem.best_known ? std::optional<double>(problem.best_known->value) : std::nullopt;
-      largest_dimension = std::max(largest_dimension, problem.dimension());
+      best_known[id] = problem.best_known_value;
+      largest_dimension = std::max(largest_dimension, problem.dimension);
     } catch (const std::invalid_argument& error) {
       reader.fail(element, error.what());
     }

@@ -287,7 +287,7 @@ std::vector<std::unique_ptr<Solver>> build_checked_solvers(CampaignSpec& spec) {
   // Build everything first, and check every pair, so that a bad campaign fails before any trial.
   std::vector<std::size_t> dimensions;
   for (const auto& id : spec.problems)
-    dimensions.push_back(make_problem(id).dimension());
+    dimensions.push_back(outline_problem(id).dimension);
   std::vector<std::unique_ptr<Solver>> solvers;
   for (auto& entry : spec.solvers) {
     solvers.push_back(make_solver(entry.id, entry.options));

@@ -110,9 +110,9 @@ Grouped group_trials(const campaign::ResultSet& results, bool bbob_only) {
         continue;
       }
       try {
-        const Problem problem = make_problem(id);
-        info.dimension = problem.dimension();
-        if (problem.best_known) info.f_opt = problem.best_known->value;
+        const ProblemOutline problem = outline_problem(id);
+        info.dimension = problem.dimension;
+        if (problem.best_known_value) info.f_opt = *problem.best_known_value;
       } catch (const std::exception& error) {
         unbuildable[id] = true;
         grouped.notes.push_back(id + ": cannot be built (" + error.what() + "); left out");

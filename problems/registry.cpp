@@ -51,7 +51,8 @@ std::vector<ProblemFamily> build_families() {
   for (int f = 1; f <= kBbobFunctions; ++f)  // COCO's BBOB suite: bbob-f1-N ... bbob-f24-N
     families.push_back(
         {"bbob-f" + std::to_string(f), true, {2, 10}, 2,
-         [f](std::size_t d, ParameterReader& p) { return make_bbob(f, d, p); }, kBbobMaxDimension});
+         [f](std::size_t d, ParameterReader& p) { return make_bbob(f, d, p); }, kBbobMaxDimension,
+         [f](std::size_t d, ParameterReader& p) { return outline_bbob(f, d, p); }});
   return families;
 }
 
@@ -155,6 +156,22 @@ Problem make_problem(std::string_view id) {
       parsed.parameters.empty() ? base : base + ":" + format_parameter_list(parsed.parameters);
   validate(problem);
   return problem;
+}
+
+ProblemOutline outline_problem(std::string_view id) {
+  ParsedId parsed = parse_id(id);
+  if (!parsed.family->outline) {
+    const Problem problem = make_problem(id);
+    return {problem.id, problem.dimension(),
+            problem.best_known ? std::optional<double>(problem.best_known->value) : std::nullopt};
+  }
+  const std::string base(id.substr(0, id.find(':')));
+  ParameterReader reader(parsed.parameters, "problem '" + base + "'");
+  ProblemOutline outline = parsed.family->outline(parsed.dimension, reader);
+  reader.finish();
+  outline.id =
+      parsed.parameters.empty() ? base : base + ":" + format_parameter_list(parsed.parameters);
+  return outline;
 }
 
 std::vector<std::string> listed_problem_ids() {

@@ -129,18 +129,35 @@ const BbobFunctionInfo& bbob_function_info(int function) {
   return table()[static_cast<std::size_t>(function - 1)];
 }
 
-Problem make_bbob(int function, std::size_t dimension, ParameterReader& parameters) {
-  const BbobFunctionInfo& info = bbob_function_info(function);
-  const std::string family = "bbob-f" + std::to_string(function);
+namespace {
+
+// The instance of fF in dimension D that `parameters` name, checked; make_bbob and outline_bbob
+// read their parameters here alone.
+bbob::Instance read_instance(int function, std::size_t dimension, ParameterReader& parameters) {
+  bbob_function_info(function);
   const long long instance = parameters.integer(
       "instance", 1, "COCO's instance number: x_opt, f_opt and rotations", 1, kBbobMaxInstance);
   if (dimension < 2 || dimension > kBbobMaxDimension)
-    throw std::invalid_argument(family + ": dimension " + std::to_string(dimension) +
-                                " is not accepted; expected 2 to " +
+    throw std::invalid_argument("bbob-f" + std::to_string(function) + ": dimension " +
+                                std::to_string(dimension) + " is not accepted; expected 2 to " +
                                 std::to_string(kBbobMaxDimension));
+  return bbob::make_instance(function, dimension, instance);
+}
 
-  const bbob::FunctionPtr f =
-      bbob::make_function(bbob::make_instance(function, dimension, instance));
+}  // namespace
+
+ProblemOutline outline_bbob(int function, std::size_t dimension, ParameterReader& parameters) {
+  const bbob::Instance instance = read_instance(function, dimension, parameters);
+  // f20 reports f at its x_opt, which differs from the instance's f_opt; it has no rotation.
+  const double best = function == 20 ? bbob::make_function(instance)->f_opt : instance.f_opt;
+  return {"", dimension, best};
+}
+
+Problem make_bbob(int function, std::size_t dimension, ParameterReader& parameters) {
+  const BbobFunctionInfo& info = bbob_function_info(function);
+  const bbob::Instance in = read_instance(function, dimension, parameters);
+  const long long instance = in.number;
+  const bbob::FunctionPtr f = bbob::make_function(in);
   Problem problem;
   problem.variables = plain_variables(dimension);
   problem.lower.assign(dimension, -5.0);

@@ -448,6 +448,15 @@ std::string error_of(const std::string& id) {
   return "";
 }
 
+std::string outline_error_of(const std::string& id) {
+  try {
+    outline_problem(id);
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
+
 TEST(Bbob, BadIdsAreRefused) {
   for (const auto& [id, expected] :
        std::vector<std::pair<std::string, std::string>>{{"bbob-f0-10", "unknown problem"},
@@ -470,6 +479,27 @@ TEST(Bbob, BadIdsAreRefused) {
   ParameterReader none({}, "test");
   EXPECT_THROW(make_bbob(3, 1, none), std::invalid_argument);
   EXPECT_THROW(make_bbob(15, kBbobMaxDimension + 1, none), std::invalid_argument);
+}
+
+// A campaign file is read through outlines: they must tell what the built problems say.
+TEST(Bbob, OutlinesAgreeWithTheBuiltProblems) {
+  for (int function = 1; function <= kBbobFunctions; ++function)
+    for (const std::string suffix : {"-2", "-7:instance=5", "-40:instance=12"}) {
+      const std::string id = "bbob-f" + std::to_string(function) + suffix;
+      const Problem problem = make_problem(id);
+      const ProblemOutline outline = outline_problem(id);
+      EXPECT_EQ(outline.id, problem.id);
+      EXPECT_EQ(outline.dimension, problem.dimension());
+      ASSERT_TRUE(outline.best_known_value) << id;
+      EXPECT_EQ(*outline.best_known_value, problem.best_known->value) << id;
+    }
+  for (const std::string bad : {"bbob-f3-161", "bbob-f3-1", "bbob-f3-10:instance=0",
+                                "bbob-f3-10:seed=2", "bbob-f25-10"})
+    EXPECT_EQ(outline_error_of(bad), error_of(bad)) << bad;
+  // A family without an outline is built: the robot keeps its canonical id.
+  EXPECT_EQ(outline_problem("robot-apr20-case2:grid=5,arctan=geometric").id,
+            make_problem("robot-apr20-case2:grid=5,arctan=geometric").id);
+  EXPECT_EQ(outline_problem("rastrigin-10").best_known_value, 0.0);
 }
 
 // The largest dimension accepted is a working problem: RR-6829 puts f_opt at x_opt whatever D.

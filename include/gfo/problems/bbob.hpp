@@ -21,6 +21,8 @@
 //   constant 4.2096874633 and f there, as COCO reports them, for f24 the point 1.25 sign(g)).
 // - objective and objective_batch give the same bits; neither allocates once a thread has
 //   evaluated a point of that dimension (work space is per thread).
+// - outline_bbob(F, D, parameters) is make_bbob's dimension and best known value, read from the
+//   same parameters, without building the rotations (f20's value, f at its x_opt, is computed).
 // - Throws std::invalid_argument for F outside 1..24, D outside 2..kBbobMaxDimension or a bad
 //   instance.
 #pragma once
@@ -55,5 +57,6 @@ struct BbobFunctionInfo {
 const BbobFunctionInfo& bbob_function_info(int function);
 
 Problem make_bbob(int function, std::size_t dimension, ParameterReader& parameters);
+ProblemOutline outline_bbob(int function, std::size_t dimension, ParameterReader& parameters);
 
 }  // namespace gfo

@@ -57,6 +57,13 @@ struct Problem {
   bool is_constrained() const { return num_constraints > 0; }
 };
 
+// What a campaign needs of a problem before it runs it: its id, dimension and best known value.
+struct ProblemOutline {
+  std::string id;
+  std::size_t dimension = 0;
+  std::optional<double> best_known_value;
+};
+
 // Throws std::invalid_argument naming the first inconsistency (sizes, empty bounds,
 // lower > upper, missing objective, constraints without a function).
 void validate(const Problem& problem);

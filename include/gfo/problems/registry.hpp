@@ -32,6 +32,10 @@ struct ProblemFamily {
   // scalable: largest dimension accepted, at most kMaxDimension; lower for a family whose
   // problems keep D x D matrices (BBOB's rotations).
   std::size_t max_dimension = kMaxDimension;
+  // Optional: the outline without building the problem (its id is the registry's), reading the
+  // same parameters as `make`, for families whose problems are costly to build (BBOB's
+  // rotations). Without it, outline_problem builds the problem.
+  std::function<ProblemOutline(std::size_t dimension, ParameterReader& parameters)> outline = {};
 };
 
 const std::vector<ProblemFamily>& problem_families();
@@ -45,6 +49,10 @@ void register_problem(ProblemFamily family);
 // Builds the problem named by `id`. Throws std::invalid_argument for an unknown id (naming the
 // closest known ids), a bad dimension or a bad parameter.
 Problem make_problem(std::string_view id);
+
+// make_problem(id)'s id, dimension and best known value, without building the problem when
+// its family has an outline; throws as make_problem does. Campaign files are read with it.
+ProblemOutline outline_problem(std::string_view id);
 
 // The ids `gfobench list problems` shows: every fixed problem and each scalable family at its
 // listed dimensions.
