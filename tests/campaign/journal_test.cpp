@@ -103,7 +103,7 @@ solvers = ["mc", "mc-reduce"]
   const auto lines = lines_of(out / "journal.jsonl");
   ASSERT_EQ(lines.size(), 1u + 24u);  // header + every trial once
   for (const auto& line : lines)
-    EXPECT_NO_THROW((void)nlohmann::json::parse(line));
+    EXPECT_TRUE(nlohmann::json::accept(line)) << line;
   EXPECT_EQ(load_results(out).trials.size(), 24u);
 }
 
@@ -136,8 +136,9 @@ solvers = ["mc"]
   for (const auto& entry : std::filesystem::directory_iterator(out))
     EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos)
         << "left behind: " << entry.path();
-  if (std::filesystem::exists(out / "results.json"))
+  if (std::filesystem::exists(out / "results.json")) {
     EXPECT_EQ(load_results(out).trials.size(), 12u);  // whole, never torn
+  }
   const auto rerun = gfo::testing::run_program(GFOBENCH_BINARY, arguments, dir.path);
   EXPECT_EQ(rerun.status, 0) << rerun.err;
   EXPECT_EQ(load_results(out).trials.size(), 12u);
@@ -222,8 +223,9 @@ TEST(AtomicWrite, SignalsWaitForTheWriteToFinish) {
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0) << "the handler ran in the middle of a write";
     const auto target = dir.path / ("f" + std::to_string(attempt));
-    if (std::filesystem::exists(target))
+    if (std::filesystem::exists(target)) {
       EXPECT_EQ(std::filesystem::file_size(target), contents.size());
+    }
   }
 }
 
