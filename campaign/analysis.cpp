@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <gfo/campaign/statistics.hpp>
+#include <gfo/solvers/random.hpp>
 
 #include <set>
 #include <string_view>
@@ -15,6 +16,8 @@ namespace gfo::campaign {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// The base of the seeds of the simulated restarts: fixed, so that a report is reproducible.
+constexpr std::uint64_t kSimulatedRestartSeed = 0x5eedc0c0;
 
 Sample sample_of(std::vector<double> values) {
   Sample sample;
@@ -234,6 +237,34 @@ const std::vector<BbobRuntimes>* BbobAnalysis::find(const std::string& solver, i
   return found == samples.end() ? nullptr : &found->second;
 }
 
+std::vector<double> BbobAnalysis::simulated_runtimes(const std::string& solver, int function,
+                                                     std::size_t dimension,
+                                                     std::size_t precision) const {
+  const auto* sample = find(solver, function, dimension);
+  if (sample == nullptr || precision >= sample->size()) return {};
+  const BbobRuntimes& runtimes = (*sample)[precision];
+  const std::size_t trials = runtimes.evaluations.size();
+  if (trials == 0) return {};
+  const std::size_t count = (kSimulatedRuntimes + trials - 1) / trials * trials;
+  if (runtimes.successes == 0) return std::vector<double>(count, kInfinity);
+  Rng rng(derive_seed(derive_seed(derive_seed(derive_seed(kSimulatedRestartSeed, solver),
+                                              static_cast<std::uint64_t>(function)),
+                                  dimension),
+                      precision));
+  std::vector<double> simulated(count);
+  for (std::size_t s = 0; s < count; ++s) {
+    double sum = 0.0;
+    std::size_t trial = s % trials;
+    while (!std::isfinite(runtimes.evaluations[trial])) {
+      sum += runtimes.spent[trial];
+      trial = static_cast<std::size_t>(rng.below(trials));
+    }
+    simulated[s] = sum + runtimes.evaluations[trial];
+  }
+  std::sort(simulated.begin(), simulated.end());
+  return simulated;
+}
+
 std::vector<double> BbobAnalysis::runtime_ecdf(
     const std::string& solver, std::size_t dimension, const std::vector<int>& functions,
     const std::vector<double>& evaluations_per_dimension) const {
@@ -243,10 +274,10 @@ std::vector<double> BbobAnalysis::runtime_ecdf(
   for (const int function : functions) {
     const auto* sample = find(solver, function, dimension);
     if (sample == nullptr) continue;
-    for (const BbobRuntimes& runtimes : *sample) {
-      if (runtimes.evaluations.empty()) continue;
-      std::vector<double> sorted = runtimes.evaluations;
-      std::sort(sorted.begin(), sorted.end());
+    for (std::size_t precision = 0; precision < sample->size(); ++precision) {
+      const std::vector<double> sorted =
+          simulated_runtimes(solver, function, dimension, precision);
+      if (sorted.empty()) continue;
       const double n = static_cast<double>(sorted.size());
       for (std::size_t i = 0; i < evaluations_per_dimension.size(); ++i) {
         const double budget = evaluations_per_dimension[i] * d;
@@ -303,6 +334,7 @@ std::optional<BbobAnalysis> analyze_bbob(const ResultSet& results, const Analysi
         out[t].evaluations.push_back(run.evaluations_to_target
                                          ? static_cast<double>(*run.evaluations_to_target)
                                          : kInfinity);
+        out[t].spent.push_back(static_cast<double>(run.evaluations));
         out[t].successes += run.evaluations_to_target ? 1 : 0;
       }
       out[t].ert = expected_running_time(per_precision[t]);

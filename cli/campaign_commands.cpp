@@ -227,7 +227,8 @@ bool print_bbob_summary(const campaign::ResultSet& results) {
             << bbob->precisions.size() << " targets per function)\n";
   table.print(std::cout);
   std::cout << "\npairs solved: the runtime ECDF at the budget, the share of (function, target) "
-               "pairs reached, each pair by the share of its trials; functions to final target: "
+               "pairs reached, each pair by the share of its simulated runtimes (COCO's "
+               "restarts of the trials that did not reach it); functions to final target: "
                "those where a trial reached f_opt + "
             << format_significant(bbob->precisions.back(), 3)
             << ". summary.csv has every instance and target; 'gfobench report' the ECDFs and "

@@ -255,12 +255,16 @@ int bbob_plot_width(std::size_t series) {
   return series > 12 ? 900 : 640;
 }
 
-// COCO's runtime ECDF of every solver over `functions` in dimension `dimension`.
+// How far the BBOB runtime ECDFs go beyond the budget, carried on by simulated restarts.
+constexpr std::uint64_t kBeyondBudget = 100;
+
+// COCO's runtime ECDF of every solver over `functions` in dimension `dimension`, to
+// kBeyondBudget times the budget, which a dashed line marks.
 std::string bbob_ecdf_plot(Plotter& plotter, const Layout& layout,
                            const campaign::BbobAnalysis& bbob, const std::vector<int>& functions,
                            std::size_t dimension, std::uint64_t budget, const std::string& name,
                            const std::string& title) {
-  const auto grid = per_dimension_grid(budget, dimension);
+  const auto grid = per_dimension_grid(budget * kBeyondBudget, dimension, 200);
   std::ostringstream data;
   std::vector<std::string> labels;
   for (const auto& solver : bbob.solvers) {
@@ -275,10 +279,13 @@ std::string bbob_ecdf_plot(Plotter& plotter, const Layout& layout,
   if (labels.empty()) return "";
   std::string script =
       std::string("set logscale x\nset grid\nset key outside right top\nset yrange [0:1.02]\n") +
-      "set xlabel 'evaluations / dimension'\nset ylabel " +
+      "set xlabel 'evaluations / dimension (dashed: the budget)'\nset ylabel " +
       gnuplot_string("share of (function, target) pairs, " +
                      std::to_string(bbob.precisions.size()) + " targets") +
-      "\nset title " + gnuplot_string(title) + "\nplot ";
+      "\nset arrow from " + gnuplot_number(static_cast<double>(budget) / dimension) +
+      ", graph 0 to " + gnuplot_number(static_cast<double>(budget) / dimension) +
+      ", graph 1 nohead dashtype 2 lc rgb 'gray40'\nset title " + gnuplot_string(title) +
+      "\nplot ";
   for (std::size_t i = 0; i < labels.size(); ++i)
     script += (i ? ", " : "") + std::string("datafile index ") + std::to_string(i) +
               " using 1:2 with steps lw 2" + gnuplot_style(series_of(layout, labels[i])) +
@@ -351,9 +358,15 @@ std::string bbob_section(Plotter& plotter, const Layout& layout, const campaign:
   body += "; " + std::to_string(bbob.precisions.size()) + " targets f_opt + df, df from " +
           html(precision_text(bbob.precisions.front())) + " to " +
           html(precision_text(bbob.precisions.back())) +
-          ". Runtime ECDFs: per (function, target) pair the share of trials (every instance "
-          "and repetition) that reached the target within x evaluations per variable, averaged "
-          "over the pairs, without simulated restarts. ERT: evaluations of every trial until it "
+          ". Runtime ECDFs, as COCO draws them: per (function, target) pair, the trials of "
+          "every instance and repetition give at least " +
+          std::to_string(campaign::kSimulatedRuntimes) +
+          " simulated runtimes (a trial that never reached the target is followed by others "
+          "drawn at random, its evaluations added, until one reached it); the curve is the "
+          "share of them within x evaluations per variable, averaged over the pairs. Up to the "
+          "budget (dashed) it is the share of trials that reached the target by then, when "
+          "every trial ran the whole budget; beyond it, the restarts carry it on. ERT: "
+          "evaluations of every trial until it "
           "reached the target (all of them when it never did), divided by the trials that "
           "reached it.</p>\n";
   body += "<h3>Runtime ECDFs over all functions</h3>\n";

@@ -107,13 +107,20 @@ Analysis analyze(const ResultSet& results);
 // - ERT(Δf) = (sum over every trial of its evaluations until it reached f_opt + Δf or, when it
 //   never did, all its evaluations) / (number of trials that reached it); none when no trial
 //   did (statistics.hpp's expected_running_time, summed in the sample's order).
+// - Simulated restarts (cocopp's evals_with_simulated_restarts): a trial that never reached f_opt
+//   + Δf is followed by another, so that every pair with a success has a runtime for each of
+//   S = the smallest multiple of N >= kSimulatedRuntimes samples, N the pair's trials. Sample s
+//   starts with trial s mod N (every trial begins S / N samples); while the trial drawn never
+//   reached the target, all its evaluations are added and another trial is drawn, uniformly
+//   among the N; the runtime of the first successful trial drawn ends the sum. Their mean
+//   estimates the ERT. The draws come from a generator seeded by the solver, function,
+//   dimension and precision, so that the samples do not depend on the order of the calls. A
+//   pair without a success has no finite simulated runtime.
 // - The runtime ECDF over a set of functions in dimension D at x evaluations per variable: the
-//   mean, over every (function, Δf) pair of the set, of the share of the pair's trials whose
-//   runtime is <= x * D. Each pair weighs the same whatever its number of trials. This is
-//   COCO's empirical runtime distribution without its simulated restarts: a trial that never
-//   reached a target counts as unsolved at every x (cocopp draws restarts among the trials,
-//   which extends the curve beyond the budget; up to the budget the two agree when every trial
-//   runs its whole budget).
+//   mean, over every (function, Δf) pair of the set, of the share of the pair's simulated
+//   runtimes that are <= x * D. Each pair weighs the same whatever its number of trials. When
+//   every trial ran the whole budget, the ECDF at budgets up to it is the plain share of trials
+//   that reached the target by then; beyond it, the restarts carry the curve on.
 // - Function groups, COCO's: separable f1-f5, low or moderate conditioning f6-f9, high
 //   conditioning and unimodal f10-f14, multi-modal with adequate global structure f15-f19,
 //   multi-modal with weak global structure f20-f24.
@@ -137,9 +144,14 @@ const std::vector<BbobFunctionGroup>& bbob_function_groups();
 // One (solver, function, dimension) sample at one precision.
 struct BbobRuntimes {
   std::vector<double> evaluations;  // per trial, +infinity when never reached
+  std::vector<double> spent;        // per trial, all the evaluations it used
   std::size_t successes = 0;
   std::optional<double> ert;
 };
+
+// The number of simulated runtimes per (function, Δf) pair, rounded up to a multiple of its
+// trials (cocopp's default sample size).
+inline constexpr std::size_t kSimulatedRuntimes = 1000;
 
 struct BbobAnalysis {
   std::vector<double> precisions;       // Δf, descending (the campaign's target_precisions)
@@ -152,6 +164,12 @@ struct BbobAnalysis {
   // nullptr when the solver has no trial on that function in that dimension.
   const std::vector<BbobRuntimes>* find(const std::string& solver, int function,
                                         std::size_t dimension) const;
+
+  // The simulated runtimes (see the definitions) of `solver` on `function` in `dimension` to
+  // precisions[precision], ascending; all +infinity when no trial reached it, empty when the
+  // solver has no trial there.
+  std::vector<double> simulated_runtimes(const std::string& solver, int function,
+                                         std::size_t dimension, std::size_t precision) const;
 
   // The runtime ECDF (see the definitions) of `solver` over `functions` in `dimension` at each
   // of `evaluations_per_dimension`; functions without trials are left out, and every value is
