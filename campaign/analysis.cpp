@@ -275,8 +275,7 @@ std::vector<double> BbobAnalysis::runtime_ecdf(
     const auto* sample = find(solver, function, dimension);
     if (sample == nullptr) continue;
     for (std::size_t precision = 0; precision < sample->size(); ++precision) {
-      const std::vector<double> sorted =
-          simulated_runtimes(solver, function, dimension, precision);
+      const std::vector<double> sorted = simulated_runtimes(solver, function, dimension, precision);
       if (sorted.empty()) continue;
       const double n = static_cast<double>(sorted.size());
       for (std::size_t i = 0; i < evaluations_per_dimension.size(); ++i) {

@@ -228,10 +228,9 @@ SuiteSpec read_suite(const Reader& reader, const toml::node& node) {
                            "\"; expected \"bbob\" (COCO's noiseless suite, the one suite known)");
   static const WholeSetting kFunction{"functions", 1, kBbobFunctions,
                                       "a BBOB function number from 1 to 24"};
-  static_assert(kBbobMaxDimension == 160, "the message of kDimension names it");
-  static const WholeSetting kDimension{"dimensions", 2,
-                                       static_cast<std::int64_t>(kBbobMaxDimension),
-                                       "a dimension from 2 to 160"};
+  static_assert(kBbobMaxDimension == 1000, "the message of kDimension names it");
+  static const WholeSetting kDimension{
+      "dimensions", 2, static_cast<std::int64_t>(kBbobMaxDimension), "a dimension from 2 to 1000"};
   static const WholeSetting kInstance{"instances", 1, kBbobMaxInstance,
                                       "an instance number from 1 to 100000"};
   std::vector<std::int64_t> all_functions, default_instances;
@@ -585,10 +584,22 @@ std::string toml_key(const std::string& key) {
   return bare ? key : toml_string(key);
 }
 
+// The shortest text that reads back to `value`. A whole number in the shortest form is a TOML
+// integer, which must fit in 64 bits: beyond, the exponent form (1.9999999999995138e+19).
+std::string toml_real(double value) {
+  const std::string text = format_real(value);
+  if (text.find_first_not_of("-0123456789") != std::string::npos || std::fabs(value) < 0x1p62)
+    return text;
+  char buffer[64];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific);
+  return std::string(buffer, result.ptr);
+}
+
 std::string toml_list(const std::vector<double>& values) {
   std::string text = "[";
   for (std::size_t i = 0; i < values.size(); ++i)
-    text += (i ? ", " : "") + format_real(values[i]);
+    text += (i ? ", " : "") + toml_real(values[i]);
   return text + "]";
 }
 
@@ -615,7 +626,7 @@ std::string to_toml(const CampaignSpec& spec) {
   }
   text += "seed = " + std::to_string(spec.seed) + "  # campaign seed\n";
   if (spec.max_wall_seconds)
-    text += "max_wall_seconds = " + format_real(*spec.max_wall_seconds) + "\n";
+    text += "max_wall_seconds = " + toml_real(*spec.max_wall_seconds) + "\n";
   if (spec.record_points != 0)
     text += "record_points = " + std::to_string(spec.record_points) + "\n";
   if (!spec.suite) {

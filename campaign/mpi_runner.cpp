@@ -262,7 +262,7 @@ CampaignRun follow(CampaignSpec spec, const std::vector<std::unique_ptr<Solver>>
   bool closing = false;
   const std::string host = host_name();
   auto worker = [&] {
-    std::vector<std::optional<Problem>> problems(spec.problems.size());
+    CurrentProblem problem;
     for (;;) {
       std::unique_lock lock(mutex);
       work.wait(lock, [&] { return closing || !queue.empty(); });
@@ -273,9 +273,8 @@ CampaignRun follow(CampaignSpec spec, const std::vector<std::unique_ptr<Solver>>
       std::string reply;
       try {
         const TrialKey key = trial_key(spec, index);
-        auto& problem = problems[key.problem_index];
-        if (!problem) problem = make_problem(spec.problems[key.problem_index]);
-        Trial trial = run_trial(spec, *problem, *solvers[key.solver_index], index);
+        Trial trial = run_trial(spec, problem.get(spec, key.problem_index),
+                                *solvers[key.solver_index], index);
         trial.host = host;
         trial.rank = rank;
         reply = "T";

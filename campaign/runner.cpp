@@ -283,6 +283,15 @@ Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& 
 
 }  // namespace
 
+const Problem& CurrentProblem::get(const CampaignSpec& spec, std::size_t problem_index) {
+  if (!problem_ || index_ != problem_index) {
+    problem_.reset();  // the one kept goes before the next is built
+    problem_ = make_problem(spec.problems[problem_index]);
+    index_ = problem_index;
+  }
+  return *problem_;
+}
+
 std::vector<std::unique_ptr<Solver>> build_checked_solvers(CampaignSpec& spec) {
   // Build everything first, and check every pair, so that a bad campaign fails before any trial.
   std::vector<std::size_t> dimensions;
@@ -384,7 +393,7 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
 
   // remote_slot: nullopt for a thread of this process, else the slot handed to run_remote.
   auto worker = [&](std::optional<std::size_t> remote_slot) {
-    std::vector<std::optional<Problem>> problems(spec.problems.size());  // one copy per thread
+    CurrentProblem problem;  // one copy per thread
     try {
       while (!stopping.load() && !(options.stop != nullptr && options.stop->load())) {
         const std::size_t slot = next.fetch_add(1);
@@ -395,10 +404,8 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
         if (remote_slot) {
           trial = options.run_remote(*remote_slot, index);
         } else {
-          auto& problem = problems[key.problem_index];
-          if (!problem) problem = make_problem(spec.problems[key.problem_index]);
-          trial = run_trial(spec, *problem, *solvers[key.solver_index], key.solver_index,
-                            spec.repetitions[key.repetition_index]);
+          trial = run_trial(spec, problem.get(spec, key.problem_index), *solvers[key.solver_index],
+                            key.solver_index, spec.repetitions[key.repetition_index]);
           trial.host = host;
           trial.rank = options.rank;
         }

@@ -23,6 +23,20 @@ ProblemFamily scalable(std::string name, std::vector<std::size_t> listed, std::s
   return {std::move(name), true, std::move(listed), min_dimension, make};
 }
 
+ProblemFamily bbob_family(int function) {
+  ProblemFamily family;
+  family.name = "bbob-f" + std::to_string(function);
+  family.scalable = true;
+  family.listed_dimensions = {2, 10};
+  family.min_dimension = 2;
+  family.max_dimension = kBbobMaxDimension;
+  family.make = [function](std::size_t d, ParameterReader& p) { return make_bbob(function, d, p); };
+  family.outline = [function](std::size_t d, ParameterReader& p) {
+    return outline_bbob(function, d, p);
+  };
+  return family;
+}
+
 std::vector<ProblemFamily> build_families() {
   std::vector<ProblemFamily> families = {
       scalable("sphere", {2, 10}, 1, make_sphere),
@@ -49,10 +63,7 @@ std::vector<ProblemFamily> build_families() {
       fixed("robot-apr20-case4", [](ParameterReader& p) { return make_robot_apr20(4, p); }),
   };
   for (int f = 1; f <= kBbobFunctions; ++f)  // COCO's BBOB suite: bbob-f1-N ... bbob-f24-N
-    families.push_back(
-        {"bbob-f" + std::to_string(f), true, {2, 10}, 2,
-         [f](std::size_t d, ParameterReader& p) { return make_bbob(f, d, p); }, kBbobMaxDimension,
-         [f](std::size_t d, ParameterReader& p) { return outline_bbob(f, d, p); }});
+    families.push_back(bbob_family(f));
   return families;
 }
 

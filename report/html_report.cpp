@@ -284,8 +284,7 @@ std::string bbob_ecdf_plot(Plotter& plotter, const Layout& layout,
                      std::to_string(bbob.precisions.size()) + " targets") +
       "\nset arrow from " + gnuplot_number(static_cast<double>(budget) / dimension) +
       ", graph 0 to " + gnuplot_number(static_cast<double>(budget) / dimension) +
-      ", graph 1 nohead dashtype 2 lc rgb 'gray40'\nset title " + gnuplot_string(title) +
-      "\nplot ";
+      ", graph 1 nohead dashtype 2 lc rgb 'gray40'\nset title " + gnuplot_string(title) + "\nplot ";
   for (std::size_t i = 0; i < labels.size(); ++i)
     script += (i ? ", " : "") + std::string("datafile index ") + std::to_string(i) +
               " using 1:2 with steps lw 2" + gnuplot_style(series_of(layout, labels[i])) +

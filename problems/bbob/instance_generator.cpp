@@ -59,23 +59,41 @@ RowMatrix rotation(long long seed, std::size_t dimension) {
   for (Eigen::Index i = 0; i < d; ++i)
     for (Eigen::Index k = 0; k < d; ++k)
       columns(i, k) = g[static_cast<std::size_t>(i * d + k)];
-  // Modified Gram-Schmidt on the columns, summed in index order as COCO does.
-  for (Eigen::Index i = 0; i < d; ++i) {
-    double* const bi = &columns(i, 0);
-    for (Eigen::Index j = 0; j < i; ++j) {
+  // Modified Gram-Schmidt on the columns, each sum in index order as COCO does. Column i is
+  // projected off the final columns j < i in ascending j; a block of columns is projected off
+  // each column before the block together, so that their independent sums overlap in time.
+  constexpr Eigen::Index kBlock = 8;
+  for (Eigen::Index first = 0; first < d; first += kBlock) {
+    const Eigen::Index width = std::min(kBlock, d - first);
+    for (Eigen::Index j = 0; j < first; ++j) {
       const double* const bj = &columns(j, 0);
-      double product = 0.0;
+      double product[kBlock] = {};
       for (Eigen::Index k = 0; k < d; ++k)
-        product += bi[k] * bj[k];
-      for (Eigen::Index k = 0; k < d; ++k)
-        bi[k] -= product * bj[k];
+        for (Eigen::Index c = 0; c < width; ++c)
+          product[c] += columns(first + c, k) * bj[k];
+      for (Eigen::Index c = 0; c < width; ++c) {
+        double* const bi = &columns(first + c, 0);
+        for (Eigen::Index k = 0; k < d; ++k)
+          bi[k] -= product[c] * bj[k];
+      }
     }
-    double norm2 = 0.0;
-    for (Eigen::Index k = 0; k < d; ++k)
-      norm2 += bi[k] * bi[k];
-    const double norm = std::sqrt(norm2);
-    for (Eigen::Index k = 0; k < d; ++k)
-      bi[k] /= norm;
+    for (Eigen::Index i = first; i < first + width; ++i) {
+      double* const bi = &columns(i, 0);
+      for (Eigen::Index j = first; j < i; ++j) {
+        const double* const bj = &columns(j, 0);
+        double product = 0.0;
+        for (Eigen::Index k = 0; k < d; ++k)
+          product += bi[k] * bj[k];
+        for (Eigen::Index k = 0; k < d; ++k)
+          bi[k] -= product * bj[k];
+      }
+      double norm2 = 0.0;
+      for (Eigen::Index k = 0; k < d; ++k)
+        norm2 += bi[k] * bi[k];
+      const double norm = std::sqrt(norm2);
+      for (Eigen::Index k = 0; k < d; ++k)
+        bi[k] /= norm;
+    }
   }
   return columns.transpose();
 }
@@ -114,16 +132,20 @@ RowMatrix rotation_scaling_rotation(const RowMatrix& r1, double base, const RowM
     for (Eigen::Index k = 0; k < d; ++k)
       scaled(i, k) = r1(i, k) * scale(k);
   const RowMatrix r2_columns = r2.transpose();
+  constexpr Eigen::Index kBlock = 8;  // sums of m(i, j) computed together, each in k order
   RowMatrix m(d, d);
-  for (Eigen::Index i = 0; i < d; ++i)
-    for (Eigen::Index j = 0; j < d; ++j) {
-      const double* const a = &scaled(i, 0);
-      const double* const b = &r2_columns(j, 0);
-      double sum = 0.0;
+  for (Eigen::Index i = 0; i < d; ++i) {
+    const double* const a = &scaled(i, 0);
+    for (Eigen::Index first = 0; first < d; first += kBlock) {
+      const Eigen::Index width = std::min(kBlock, d - first);
+      double sum[kBlock] = {};
       for (Eigen::Index k = 0; k < d; ++k)
-        sum += a[k] * b[k];
-      m(i, j) = sum;
+        for (Eigen::Index c = 0; c < width; ++c)
+          sum[c] += a[k] * r2_columns(first + c, k);
+      for (Eigen::Index c = 0; c < width; ++c)
+        m(i, first + c) = sum[c];
     }
+  }
   return m;
 }
 

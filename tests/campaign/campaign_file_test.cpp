@@ -197,5 +197,23 @@ TEST(DefaultCampaign, SolverOptionsAndOddLabelsSurviveTheRoundTrip) {
   EXPECT_EQ(identity_json(read), identity_json(spec)) << to_toml(spec);
 }
 
+// A whole number beyond 64 bits in its shortest decimal form (19999999999995138048) would be
+// a TOML integer that no reader accepts: it is written with an exponent.
+TEST(DefaultCampaign, LargeWholeRealsSurviveTheRoundTrip) {
+  const CampaignSpec spec = parse_campaign(
+      "budget_per_dimension = 11\nrepetitions = 1\nproblems = [\"bbob-f2-2\", \"sphere-2\"]\n"
+      "solvers = [\"mc\"]\nrelative_targets = [1, 19999999999995140067326e-3, "
+      "1234567890123456789.0]\n"
+      "max_wall_seconds = 1e300\n",
+      "large.toml");
+  const std::string written = to_toml(spec);
+  EXPECT_NE(written.find("[1.999999999999514e+19, 1234567890123456768, 1]"), std::string::npos)
+      << written;
+  const CampaignSpec read = parse_campaign(written, "large.toml");
+  EXPECT_EQ(read.target_precisions, spec.target_precisions);
+  EXPECT_EQ(read.max_wall_seconds, spec.max_wall_seconds);
+  EXPECT_EQ(to_toml(read), written);
+}
+
 }  // namespace
 }  // namespace gfo::campaign

@@ -143,9 +143,9 @@ TEST(CocoProtocol, RefusesBadSuitesBudgetsAndTargets) {
   EXPECT_REFUSED(head + "budget = 1\n[suite]\nname = \"bbob\"\nfunctions = [1, 25]\n", 6,
                  "'functions' lists 25; expected a BBOB function number from 1 to 24");
   EXPECT_REFUSED(head + "budget = 1\n[suite]\nname = \"bbob\"\ndimensions = [2, 1]\n", 6,
-                 "'dimensions' lists 1; expected a dimension from 2 to 160");
-  EXPECT_REFUSED(head + "budget = 1\n[suite]\nname = \"bbob\"\ndimensions = [10, 161]\n", 6,
-                 "'dimensions' lists 161; expected a dimension from 2 to 160");
+                 "'dimensions' lists 1; expected a dimension from 2 to 1000");
+  EXPECT_REFUSED(head + "budget = 1\n[suite]\nname = \"bbob\"\ndimensions = [10, 1001]\n", 6,
+                 "'dimensions' lists 1001; expected a dimension from 2 to 1000");
   EXPECT_REFUSED(head + "budget = 1\n[suite]\nname = \"bbob\"\ninstances = [2, 2]\n", 6,
                  "'instances' lists 2 twice; expected distinct values");
   EXPECT_REFUSED(head + "budget = 1\n[suite]\nname = \"bbob\"\ninstances = []\n", 6,

@@ -464,8 +464,8 @@ TEST(Bbob, BadIdsAreRefused) {
                                                         {"bbob-f3-1", ">= 2"},
                                                         {"bbob-f3-0", ">= 2"},
                                                         {"bbob-f3", "give its dimension"},
-                                                        {"bbob-f15-161", "at most 160"},
-                                                        {"bbob-f15-100000", "at most 160"},
+                                                        {"bbob-f15-1001", "at most 1000"},
+                                                        {"bbob-f15-100000", "at most 1000"},
                                                         {"bbob-f3-10:instance=0", "instance"},
                                                         {"bbob-f3-10:instance=-2", "instance"},
                                                         {"bbob-f3-10:instance=100001", "instance"},
@@ -493,8 +493,8 @@ TEST(Bbob, OutlinesAgreeWithTheBuiltProblems) {
       ASSERT_TRUE(outline.best_known_value) << id;
       EXPECT_EQ(*outline.best_known_value, problem.best_known->value) << id;
     }
-  for (const std::string bad : {"bbob-f3-161", "bbob-f3-1", "bbob-f3-10:instance=0",
-                                "bbob-f3-10:seed=2", "bbob-f25-10"})
+  for (const std::string bad :
+       {"bbob-f3-1001", "bbob-f3-1", "bbob-f3-10:instance=0", "bbob-f3-10:seed=2", "bbob-f25-10"})
     EXPECT_EQ(outline_error_of(bad), error_of(bad)) << bad;
   // A family without an outline is built: the robot keeps its canonical id.
   EXPECT_EQ(outline_problem("robot-apr20-case2:grid=5,arctan=geometric").id,
@@ -502,15 +502,17 @@ TEST(Bbob, OutlinesAgreeWithTheBuiltProblems) {
   EXPECT_EQ(outline_problem("rastrigin-10").best_known_value, 0.0);
 }
 
-// The largest dimension accepted is a working problem: RR-6829 puts f_opt at x_opt whatever D.
-TEST(Bbob, LargestDimensionHasItsOptimumAtXopt) {
-  for (const int function : {10, 15, 24}) {
+// Large dimensions are working problems: RR-6829 puts f_opt at x_opt whatever D. f10 (one
+// rotation) at the largest accepted, f15 and f24 (two rotations and their product) at 200.
+TEST(Bbob, LargeDimensionsHaveTheirOptimumAtXopt) {
+  for (const auto& [function, dimension] :
+       std::vector<std::pair<int, std::size_t>>{{10, kBbobMaxDimension}, {15, 200}, {24, 200}}) {
     const Problem problem =
-        make_problem("bbob-f" + std::to_string(function) + "-" + std::to_string(kBbobMaxDimension));
-    ASSERT_EQ(problem.dimension(), kBbobMaxDimension);
+        make_problem("bbob-f" + std::to_string(function) + "-" + std::to_string(dimension));
+    ASSERT_EQ(problem.dimension(), dimension);
     const double at_optimum = problem.objective(problem.best_known->x);
     EXPECT_NEAR(at_optimum, problem.best_known->value, 1e-9) << "f" << function;
-    EXPECT_GT(problem.objective(std::vector<double>(kBbobMaxDimension, 1.0)), at_optimum);
+    EXPECT_GT(problem.objective(std::vector<double>(dimension, 1.0)), at_optimum);
   }
 }
 

@@ -94,6 +94,19 @@ std::vector<std::unique_ptr<Solver>> build_checked_solvers(CampaignSpec& spec);
 Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& solver,
                 std::size_t trial_index);
 
+// The problem of the trials one thread runs. Trials come problem by problem (trial_key), so one
+// built problem is kept, and a thread holds one problem whatever the campaign's size (a BBOB
+// problem keeps D x D rotations).
+class CurrentProblem {
+ public:
+  // spec.problems[problem_index], built when it is not the one kept.
+  const Problem& get(const CampaignSpec& spec, std::size_t problem_index);
+
+ private:
+  std::optional<Problem> problem_;
+  std::size_t index_ = 0;
+};
+
 // The trial's key for resume matching and journal lookup.
 std::string trial_identity(const std::string& problem, const std::string& label,
                            std::uint64_t repetition, std::uint64_t seed);

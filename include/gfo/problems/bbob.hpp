@@ -4,7 +4,8 @@
 // "bbob-f15-10:instance=3").
 //
 // Contract:
-// - make_bbob(F, D, parameters) is fF in dimension 2 <= D <= kBbobMaxDimension on the box [-5, 5]^D; the integer
+// - make_bbob(F, D, parameters) is fF in dimension 2 <= D <= kBbobMaxDimension on the box [-5,
+// 5]^D; the integer
 //   parameter "instance" (1 to kBbobMaxInstance, default 1) is COCO's instance number. Instance K
 //   of fF in dimension D is the same function as instance K of COCO's `bbob` suite and of
 //   IOHexperimenter's BBOB problems: the same x_opt, f_opt and rotations, from COCO's bbob2009
@@ -39,12 +40,12 @@ inline constexpr int kBbobFunctions = 24;
 // Keeps every seed COCO derives (F + 10000 K + 1000000 + 1000 * peak) below 2^31 - 1, the
 // generator's modulus.
 inline constexpr long long kBbobMaxInstance = 100000;
-// The largest dimension accepted: four times the largest of COCO's bbob suite (40), as far as
-// its bbob-mixint suite goes. A rotated function keeps one or two full D x D rotations and
-// builds each in O(D^3) operations summed in COCO's fixed order; at 160 that is 0.2 MB and a
-// few milliseconds each, at 640 (bbob-largescale's range, reached there with block rotations,
-// another suite) it would be 3.3 MB and a second per problem.
-inline constexpr std::size_t kBbobMaxDimension = 160;
+// The largest dimension accepted, beyond bbob-largescale's 640 (COCO's largest, reached there with
+// block rotations, another suite). A rotated function keeps one or two full D x D rotations and
+// builds each in O(D^3) operations summed in COCO's fixed order: at 1000, 8 MB each and about
+// 2 s for f15's two and their product; beyond, an id would cost memory and time rather than
+// describe a problem.
+inline constexpr std::size_t kBbobMaxDimension = 1000;
 
 struct BbobFunctionInfo {
   int number = 0;
