@@ -3,6 +3,9 @@
 # build-fuzz/, and runs each for GFO_FUZZ_SECONDS (default 60) on a copy of its corpus in
 # tests/fuzz/corpus/. Exits non-zero when a fuzzer finds a crash (the input is kept in
 # build-fuzz/crashes/). The corpus folder of each target is tests/fuzz/corpus/TARGET.
+# A unit counts as hung after 120 s: the largest valid problems are slow to build under the
+# sanitizers (the robot on a 2000 x 2000 grid evaluates its best designs there, about 15 s),
+# and a campaign may name a few.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GFO_WITH_CHECKS=1 scripts/install-deps.sh
@@ -24,7 +27,7 @@ for target in campaign_file results; do
   cp tests/fuzz/corpus/$target/* "$work/"
   echo "fuzzing $target for $seconds s"
   if ! build-fuzz/tests/fuzz/${target}_fuzzer "$work" -max_total_time="$seconds" \
-      -max_len=65536 -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+      -max_len=65536 -timeout=120 -rss_limit_mb=4096 -print_final_stats=1 \
       -artifact_prefix=build-fuzz/crashes/$target- 2>build-fuzz/$target.log; then
     tail -60 build-fuzz/$target.log
     echo "fuzz: $target: a crash; the input is in build-fuzz/crashes/" >&2
