@@ -157,32 +157,36 @@ void register_problem(ProblemFamily family) {
   registered_families().push_back(std::move(family));
 }
 
-Problem make_problem(std::string_view id) {
-  ParsedId parsed = parse_id(id);
+namespace {
+
+// `build` (a family's make or outline) of the problem `id` names, given the id's parameters and
+// refusing those it did not read, with the id in canonical form.
+template <typename Build>
+auto build_from_id(std::string_view id, const ParsedId& parsed, const Build& build) {
   const std::string base(id.substr(0, id.find(':')));
   ParameterReader reader(parsed.parameters, "problem '" + base + "'");
-  Problem problem = parsed.family->make(parsed.dimension, reader);
+  auto built = build(parsed.dimension, reader);
   reader.finish();
-  problem.id =
+  built.id =
       parsed.parameters.empty() ? base : base + ":" + format_parameter_list(parsed.parameters);
+  return built;
+}
+
+}  // namespace
+
+Problem make_problem(std::string_view id) {
+  const ParsedId parsed = parse_id(id);
+  Problem problem = build_from_id(id, parsed, parsed.family->make);
   validate(problem);
   return problem;
 }
 
 ProblemOutline outline_problem(std::string_view id) {
-  ParsedId parsed = parse_id(id);
-  if (!parsed.family->outline) {
-    const Problem problem = make_problem(id);
-    return {problem.id, problem.dimension(),
-            problem.best_known ? std::optional<double>(problem.best_known->value) : std::nullopt};
-  }
-  const std::string base(id.substr(0, id.find(':')));
-  ParameterReader reader(parsed.parameters, "problem '" + base + "'");
-  ProblemOutline outline = parsed.family->outline(parsed.dimension, reader);
-  reader.finish();
-  outline.id =
-      parsed.parameters.empty() ? base : base + ":" + format_parameter_list(parsed.parameters);
-  return outline;
+  const ParsedId parsed = parse_id(id);
+  if (parsed.family->outline) return build_from_id(id, parsed, parsed.family->outline);
+  const Problem problem = make_problem(id);
+  return {problem.id, problem.dimension(),
+          problem.best_known ? std::optional<double>(problem.best_known->value) : std::nullopt};
 }
 
 std::vector<std::string> listed_problem_ids() {

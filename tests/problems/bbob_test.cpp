@@ -439,22 +439,20 @@ TEST(Bbob, IdsParse) {
   EXPECT_EQ(docs[0].default_value, "1");
 }
 
-std::string error_of(const std::string& id) {
+// The message of the std::invalid_argument `read` (make_problem, outline_problem) throws for
+// `id`; "" when it throws none.
+template <typename Read>
+std::string message_of(const Read& read, const std::string& id) {
   try {
-    make_problem(id);
+    read(id);
   } catch (const std::invalid_argument& error) {
     return error.what();
   }
   return "";
 }
 
-std::string outline_error_of(const std::string& id) {
-  try {
-    outline_problem(id);
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "";
+std::string error_of(const std::string& id) {
+  return message_of(make_problem, id);
 }
 
 TEST(Bbob, BadIdsAreRefused) {
@@ -495,7 +493,7 @@ TEST(Bbob, OutlinesAgreeWithTheBuiltProblems) {
     }
   for (const std::string bad :
        {"bbob-f3-1001", "bbob-f3-1", "bbob-f3-10:instance=0", "bbob-f3-10:seed=2", "bbob-f25-10"})
-    EXPECT_EQ(outline_error_of(bad), error_of(bad)) << bad;
+    EXPECT_EQ(message_of(outline_problem, bad), error_of(bad)) << bad;
   // A family without an outline is built: the robot keeps its canonical id.
   EXPECT_EQ(outline_problem("robot-apr20-case2:grid=5,arctan=geometric").id,
             make_problem("robot-apr20-case2:grid=5,arctan=geometric").id);
