@@ -4,8 +4,8 @@
 # tests/fuzz/corpus/. Exits non-zero when a fuzzer finds a crash (the input is kept in
 # build-fuzz/crashes/). The corpus folder of each target is tests/fuzz/corpus/TARGET.
 # A unit counts as hung after 120 s: the largest valid problems are slow to build under the
-# sanitizers (the robot on a 2000 x 2000 grid evaluates its best designs there, about 15 s),
-# and a campaign may name a few.
+# sanitizers (a robot on a 2000 x 2000 grid evaluates its best designs there, about 8 s, and
+# the campaign harness reads each input twice), and a campaign may name a few.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GFO_WITH_CHECKS=1 scripts/install-deps.sh
