@@ -150,6 +150,12 @@ void register_problem(ProblemFamily family) {
                                 "'=' or white space");
   if (!family.make)
     throw std::invalid_argument("register_problem: '" + family.name + "' has no factory");
+  if (family.scalable &&
+      (family.max_dimension > kMaxDimension || family.max_dimension < family.min_dimension))
+    throw std::invalid_argument(
+        "register_problem: '" + family.name + "' accepts dimensions " +
+        std::to_string(family.min_dimension) + " to " + std::to_string(family.max_dimension) +
+        "; expected " + "min_dimension <= max_dimension <= " + std::to_string(kMaxDimension));
   for (const auto& known : registered_families())
     if (known.name == family.name)
       throw std::invalid_argument("register_problem: a problem family '" + family.name +

@@ -73,6 +73,29 @@ TEST(ProblemRegistry, DimensionsAreCanonicalAndCapped) {
   EXPECT_EQ(make_problem("sphere-10").id, "sphere-10");
 }
 
+// A family's own largest dimension: refused beyond it, and checked when registered.
+TEST(ProblemRegistry, FamiliesCapTheirDimensions) {
+  ProblemFamily family;
+  family.name = "registry-test-capped";
+  family.scalable = true;
+  family.min_dimension = 2;
+  family.max_dimension = 5;
+  family.make = [](std::size_t d, ParameterReader&) {
+    return make_problem("sphere-" + std::to_string(d));
+  };
+  register_problem(family);
+  EXPECT_EQ(make_problem("registry-test-capped-5").dimension(), 5u);
+  EXPECT_EQ(outline_problem("registry-test-capped-5").dimension, 5u);
+  const std::string message = error_of("registry-test-capped-6");
+  EXPECT_NE(message.find("expected a whole number >= 2, at most 5"), std::string::npos) << message;
+  for (const std::size_t bad_max : {std::size_t{1}, kMaxDimension + 1}) {
+    ProblemFamily wrong = family;
+    wrong.name = "registry-test-wrong-" + std::to_string(bad_max);
+    wrong.max_dimension = bad_max;
+    EXPECT_THROW(register_problem(wrong), std::invalid_argument) << bad_max;
+  }
+}
+
 TEST(ProblemRegistry, ParametersBecomePartOfTheId) {
   EXPECT_EQ(make_problem("robot-apr20-case2:grid=5,arctan=geometric").id,
             "robot-apr20-case2:arctan=geometric,grid=5");

@@ -42,8 +42,9 @@ const std::vector<ProblemFamily>& problem_families();
 
 // Adds a family to the registry, for programs that bring their own problems: every command
 // (list, describe, solve, run...) then knows it. Call it before any lookup, from one thread (at
-// the start of main). Throws std::invalid_argument for a name already registered or one that
-// is not a valid id (empty, or with ':', ',', '=' or white space).
+// the start of main). Throws std::invalid_argument for a name already registered, one that
+// is not a valid id (empty, or with ':', ',', '=' or white space), or a scalable family whose
+// max_dimension is below its min_dimension or above kMaxDimension.
 void register_problem(ProblemFamily family);
 
 // Builds the problem named by `id`. Throws std::invalid_argument for an unknown id (naming the
