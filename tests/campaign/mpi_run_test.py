@@ -154,14 +154,29 @@ def start_and_wait_for_trials(check, command, journal, trials):
     fail(f"no {trials} trials in {journal} after 60 s")
 
 
-def check_resume(check):
+def start_slow_run(check, ranks, name):
+    """The slow campaign run once without MPI into "clean", then under mpirun with `ranks`
+    ranks into `name`, returned once 3 trials are journaled: (campaign, out, journal, process)."""
     campaign = check.campaign("slow", SLOW_CAMPAIGN)
     check.single(campaign, "clean")
-    out = check.path("killed")
+    out = check.path(name)
     journal = out + "/journal.jsonl"
     process = start_and_wait_for_trials(
-        check, check.mpirun(2) + [check.gfobench, "run", campaign, "--out", out, "--jobs", "1"],
+        check, check.mpirun(ranks) + [check.gfobench, "run", campaign, "--out", out, "--jobs", "1"],
         journal, 3)
+    return campaign, out, journal, process
+
+
+def check_resumed(check, command, kept, name):
+    """`command` resumes the `kept` journaled trials of `name` and ends with the clean run's."""
+    done = check.run(command)
+    if f"resumed {kept} trials" not in done.stderr:
+        fail(f"the rerun did not say it resumed {kept} trials:\n{done.stderr}")
+    check.same_trials("clean", name)
+
+
+def check_resume(check):
+    campaign, out, journal, process = start_slow_run(check, 2, "killed")
     process.send_signal(signal.SIGTERM)
     process.wait(timeout=60)
     kept = journal_trials(journal)
@@ -171,11 +186,8 @@ def check_resume(check):
         fail("the killed run wrote results.json; it should have been stopped before the end")
     if not 3 <= kept < total:
         fail(f"expected between 3 and {total - 1} journaled trials, found {kept}")
-    done = check.run(check.mpirun(3) + [check.gfobench, "run", campaign, "--out", out,
-                                        "--jobs", "1"])
-    if f"resumed {kept} trials" not in done.stderr:
-        fail(f"the rerun did not say it resumed {kept} trials:\n{done.stderr}")
-    check.same_trials("clean", "killed")
+    check_resumed(check, check.mpirun(3) + [check.gfobench, "run", campaign, "--out", out,
+                                            "--jobs", "1"], kept, "killed")
 
 
 def rank_processes(parent):
@@ -199,13 +211,7 @@ def rank_processes(parent):
 
 
 def check_rank_dies(check):
-    campaign = check.campaign("slow", SLOW_CAMPAIGN)
-    check.single(campaign, "clean")
-    out = check.path("crashed")
-    journal = out + "/journal.jsonl"
-    process = start_and_wait_for_trials(
-        check, check.mpirun(3) + [check.gfobench, "run", campaign, "--out", out, "--jobs", "1"],
-        journal, 3)
+    campaign, out, journal, process = start_slow_run(check, 3, "crashed")
     victims = [pid for pid, rank in rank_processes(process.pid) if rank == 1]
     if not victims:
         process.kill()
@@ -219,10 +225,8 @@ def check_rank_dies(check):
     if kept < 3 or os.path.exists(out + "/results.json"):
         fail(f"expected at least 3 journaled trials and no results.json, found {kept}")
     # Without MPI this time: the journal is the same whatever ran it.
-    done = check.run([check.gfobench, "run", campaign, "--out", out, "--jobs", "2"])
-    if f"resumed {kept} trials" not in done.stderr:
-        fail(f"the rerun did not say it resumed {kept} trials:\n{done.stderr}")
-    check.same_trials("clean", "crashed")
+    check_resumed(check, [check.gfobench, "run", campaign, "--out", out, "--jobs", "2"], kept,
+                  "crashed")
 
 
 def check_bad_campaign(check):
