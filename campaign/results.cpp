@@ -7,6 +7,7 @@
 
 #include <gfo/common/files.hpp>
 #include <gfo/common/json_number.hpp>
+#include <gfo/common/json_parse.hpp>
 #include <gfo/solvers/result_json.hpp>
 
 namespace gfo::campaign {
@@ -228,10 +229,9 @@ ResultSet load_results(const std::filesystem::path& file_or_dir) {
   }
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& error) {
-    // parse_error, and out_of_range for a number beyond a double such as 1e999.
-    throw std::runtime_error(file.string() + ": not valid JSON: " + describe_json_error(error));
+    json = parse_json(text);
+  } catch (const JsonParseError& error) {
+    throw std::runtime_error(file.string() + ": not valid JSON: " + error.what());
   }
   return result_set_from_json(json, file.string());
 }

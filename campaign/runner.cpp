@@ -21,6 +21,7 @@
 #include <gfo/campaign/statistics.hpp>
 #include <gfo/campaign/summary.hpp>
 #include <gfo/common/files.hpp>
+#include <gfo/common/json_parse.hpp>
 #include <gfo/problems/registry.hpp>
 #include <gfo/solvers/registry.hpp>
 
@@ -174,14 +175,15 @@ JournalContents read_journal(const std::filesystem::path& path, const nlohmann::
     if (line.empty()) continue;
     nlohmann::json json;
     try {
-      json = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::parse_error& error) {
+      json = parse_json(line);
+    } catch (const JsonParseError& error) {
       if (!contents.has_header)
         throw std::runtime_error(path.string() + ":" + std::to_string(line_number) +
-                                 ": the header line is not valid JSON; delete the journal to "
-                                 "start over");
+                                 ": the header line is not valid JSON (" + error.what() +
+                                 "); delete the journal to start over");
       warn(path.string() + ":" + std::to_string(line_number) +
-           ": a damaged line (not valid JSON); it is skipped and its trial runs again");
+           ": a damaged line (not valid JSON: " + error.what() +
+           "); it is skipped and its trial runs again");
       continue;
     }
     if (!contents.has_header) {
@@ -234,7 +236,7 @@ std::vector<nlohmann::json> record_machines(const std::filesystem::path& path,
     std::string line;
     for (std::size_t number = 1; std::getline(in, line); ++number) {
       try {
-        const auto machine = nlohmann::json::parse(line);
+        const auto machine = parse_json(line);
         if (!machine.is_object()) throw std::invalid_argument("not an object");
         machines.push_back(machine);
       } catch (const std::exception&) {

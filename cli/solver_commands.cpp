@@ -94,12 +94,6 @@ void run_solve(const SolveArguments& arguments) {
                                         *arguments.max_wall_seconds, "--max-seconds");
   const Problem problem = make_problem(arguments.problem);
   const auto solver = make_solver(arguments.solver, options);
-  // An option that fails on this problem only (precheck) fails the trial before it starts,
-  // with what the run would have failed on later (or ended in, such as a std::bad_alloc).
-  if (const auto refused = solver->precheck(problem.dimension())) {
-    std::cerr << "gfobench: the trial failed before it started: " << *refused << '\n';
-    throw CLI::RuntimeError(kTrialFailed);
-  }
   std::ofstream json_out;
   if (!arguments.json_path.empty()) json_out = open_json_output(arguments.json_path);
   const RunResult result = solve(problem, *solver, run);

@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
+#include <gfo/common/format.hpp>
 #include <gfo/solvers/random.hpp>
 
 namespace gfo {
@@ -366,6 +367,18 @@ class Run {
 
 Cmaes::Cmaes(const Options& options)
     : Solver("cmaes", checked_options_map(options)), options_(options) {}
+
+std::optional<std::string> Cmaes::precheck(std::size_t dimension) const {
+  const double n = static_cast<double>(dimension);
+  const double lambda = static_cast<double>(
+      cmaes::make_parameters(dimension, static_cast<std::size_t>(options_.lambda),
+                             options_.lazy_gap)
+          .lambda);
+  const double bytes = 8.0 * (5 * n * n + 3 * lambda * n);
+  return memory_precheck("cmaes", "the dimension",
+                         std::to_string(dimension) + " (lambda " + format_real(lambda) + ")",
+                         bytes);
+}
 
 std::string Cmaes::minimize(Evaluator& evaluator, std::uint64_t seed) const {
   Rng rng(seed);

@@ -240,10 +240,61 @@ NloptSolver::NloptSolver(const NloptOptions& options)
     : Solver(std::string(nlopt_solver_id(options.method)), checked_nlopt_options(options)),
       options_(options) {}
 
+namespace {
+
+// The doubles NLopt 2.7's local methods allocate at dimension n (their working space, which
+// grows as n^2): COBYLA's w of n (3n + 2m + 11) + 4m + 6 with m = 2n + constraints, since NLopt
+// turns each finite bound into a constraint (cobyla.c; a few constraints are left out of the
+// estimate); BOBYQA's w of (npt + 5)(npt + n) + 3n(n + 5) / 2 with NLopt's npt = 2n + 1
+// (bobyqa.c); Nelder-Mead's (n + 1)^2 simplex and 3n more (nldrmd.c). Subplex works in
+// subspaces of at most 5 variables: O(n), nothing to refuse.
+double local_working_doubles(NloptLocal method, double n) {
+  switch (method) {
+    case NloptLocal::cobyla: {
+      const double m = 2 * n;
+      return n * (3 * n + 2 * m + 11) + 4 * m + 6;
+    }
+    case NloptLocal::bobyqa: {
+      const double npt = 2 * n + 1;
+      return (npt + 5) * (npt + n) + 3 * n * (n + 5) / 2;
+    }
+    case NloptLocal::neldermead:
+      return (n + 1) * (n + 1) + 3 * n;
+    case NloptLocal::sbplx:
+      return 0.0;
+  }
+  return 0.0;
+}
+
+std::optional<NloptLocal> local_of(NloptMethod method) {
+  switch (method) {
+    case NloptMethod::bobyqa:
+      return NloptLocal::bobyqa;
+    case NloptMethod::neldermead:
+      return NloptLocal::neldermead;
+    case NloptMethod::sbplx:
+      return NloptLocal::sbplx;
+    case NloptMethod::cobyla:
+      return NloptLocal::cobyla;
+    default:
+      return std::nullopt;
+  }
+}
+
+}  // namespace
+
 std::optional<std::string> NloptSolver::precheck(std::size_t dimension) const {
-  if (!options_.has_population()) return std::nullopt;  // DIRECT grows with its evaluations
   const std::string id(nlopt_solver_id(options_.method));
   const double n = static_cast<double>(dimension);
+  // A local method's n^2 working space, also inside MLSL. Beyond the 4 GiB cap COBYLA's int
+  // arithmetic on its array size overflows (at n = 17500), which crashed the process.
+  const auto local = options_.method == NloptMethod::mlsl_lds
+                         ? std::optional<NloptLocal>(options_.local_method)
+                         : local_of(options_.method);
+  const double local_bytes = local ? 8.0 * local_working_doubles(*local, n) : 0.0;
+  if (local && !options_.has_population())
+    return memory_precheck(id, "the dimension", std::to_string(dimension), local_bytes);
+  if (!options_.has_population()) return std::nullopt;  // DIRECT grows with its evaluations
   const long long given = options_.population;
   // NLopt's crs.c refuses a population below n + 1 (INVALID_ARGS), the simplex it reflects.
   if (options_.method == NloptMethod::crs2 && given != 0 && static_cast<double>(given) < n + 1)
@@ -269,8 +320,11 @@ std::optional<std::string> NloptSolver::precheck(std::size_t dimension) const {
       per_member = 2.5 * (n + 1);
       break;
     default:
-      return std::nullopt;
+      break;
   }
+  if (per_member == 0.0)  // MLSL: its points grow with the evaluations; its local method not
+    return memory_precheck(id, "local_method",
+                           std::string(name_of<NloptLocal>(kNloptLocals, *local)), local_bytes);
   const std::string value = given == 0 ? "0 (NLopt's default, " + format_real(population) +
                                              " at dimension " + std::to_string(dimension) + ")"
                                        : std::to_string(given);

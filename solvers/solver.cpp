@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <stdexcept>
 
 namespace gfo {
@@ -71,6 +72,10 @@ RunResult solve(const Problem& problem, const Solver& solver, const RunOptions& 
   Evaluator evaluator(problem, StopRules{options.budget, options.target, options.max_wall_seconds,
                                          options.record_points});
   try {
+    // What the method cannot hold at this dimension (solve's callers, the CLI, Python and the
+    // studio, all come through here) fails the trial before anything is allocated, rather
+    // than ending it in a std::bad_alloc or, inside a library, a crash.
+    if (auto refused = solver.precheck(problem.dimension())) throw std::runtime_error(*refused);
     if (options.budget == 0) throw StopRequested{StopReason::budget_exhausted};
     result.message = solver.minimize(evaluator, options.seed);
     // The solver returned by itself; it may have done so on reaching a rule the evaluator
@@ -87,6 +92,11 @@ RunResult solve(const Problem& problem, const Solver& solver, const RunOptions& 
   } catch (const StopRequested& stop) {
     result.termination = from_stop(stop.reason);
     result.message.clear();
+  } catch (const std::bad_alloc&) {
+    result.termination = Termination::failed;
+    result.message = "out of memory: the solver's working set at dimension " +
+                     std::to_string(problem.dimension()) +
+                     " did not fit in this machine's memory (std::bad_alloc)";
   } catch (const std::exception& error) {
     result.termination = Termination::failed;
     result.message = error.what();

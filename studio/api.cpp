@@ -19,6 +19,7 @@
 
 #include <gfo/campaign/campaign_file.hpp>
 #include <gfo/common/format.hpp>
+#include <gfo/common/json_parse.hpp>
 #include <gfo/problems/registry.hpp>
 #include <gfo/problems/robot_apr20.hpp>
 #include <gfo/solvers/registry.hpp>
@@ -49,8 +50,8 @@ json parse_body(const std::string& body) {
   if (body.empty()) refuse("the request has no body; expected a JSON object");
   json value;
   try {
-    value = json::parse(body);
-  } catch (const json::parse_error& error) {
+    value = parse_json(body);
+  } catch (const JsonParseError& error) {
     refuse(std::string("the request body is not valid JSON (") + error.what() +
            "); expected a JSON object");
   }
@@ -522,8 +523,12 @@ struct Api::State {
              " variables; the landscape is drawn for 2");
     std::size_t resolution = 101;
     if (const auto r = query.find("resolution"); r != query.end()) {
-      json wrapped = {{"resolution", json::parse(r->second, nullptr, false)}};
-      if (wrapped["resolution"].is_discarded()) wrapped["resolution"] = r->second;
+      json wrapped = {{"resolution", r->second}};
+      try {
+        wrapped["resolution"] = parse_json(r->second);
+      } catch (const JsonParseError&) {
+        // not a number: whole_field refuses the text itself
+      }
       resolution = whole_field(wrapped, "resolution", 101, 2, limits.max_landscape_resolution);
     }
     std::vector<double> xs(resolution), ys(resolution);

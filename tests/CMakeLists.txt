@@ -22,15 +22,16 @@ gfo_test(test_robot_apr20 problems/robot_apr20_test.cpp problems/robot_apr20_vir
 target_link_libraries(test_robot_apr20 PRIVATE Eigen3::Eigen)
 gfo_test(test_nlopt solvers/nlopt_solver_test.cpp)
 gfo_test(test_problem_registry problems/registry_test.cpp common/parameters_test.cpp)
-gfo_test(test_common common/files_test.cpp common/format_test.cpp common/hash_test.cpp)
+gfo_test(test_common common/files_test.cpp common/format_test.cpp common/hash_test.cpp
+  common/json_parse_test.cpp)
+target_link_libraries(test_common PRIVATE nlohmann_json::nlohmann_json)
 gfo_test(test_evaluator solvers/evaluator_test.cpp)
 gfo_test(test_solver_contract solvers/solver_contract_test.cpp)
 gfo_test(test_report_mann_whitney report/mann_whitney_test.cpp)
 target_link_libraries(test_report_mann_whitney PRIVATE gfobench::report)
 gfo_test(test_classic problems/classic_test.cpp)
-# COCO's values for BBOB live outside the sources (the shared data folder next to the checkout).
-set(GFO_BBOB_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/bbob" CACHE PATH
-  "Folder of the BBOB reference values (coco-bbob-d5-d20.tsv)")
+# COCO's and IOHexperimenter's values for BBOB, committed with their provenance (README.md there).
+set(GFO_BBOB_DATA_DIR "${PROJECT_SOURCE_DIR}/tests/data/bbob")
 gfo_test(test_bbob problems/bbob_test.cpp)
 target_compile_definitions(test_bbob PRIVATE GFO_BBOB_DATA_DIR="${GFO_BBOB_DATA_DIR}")
 gfo_test(test_report_compare SERIAL report/compare_test.cpp)

@@ -126,9 +126,11 @@ std::string python_error_text(const py::error_already_set& error) {
   std::string text = py::str(error.type().attr("__name__")).cast<std::string>();
   const std::string value = py::str(error.value()).cast<std::string>();
   if (!value.empty()) text += ": " + value;
-  // The innermost frame: where the optimiser failed.
+  // The innermost frame: where the optimiser failed. An error raised by the call itself (a
+  // function that takes other arguments, a class, a builtin such as len) has no traceback: the
+  // handle is then null, not None.
   py::object frame = error.trace();
-  if (!frame.is_none()) {
+  if (frame && !frame.is_none()) {
     while (!frame.attr("tb_next").is_none())
       frame = frame.attr("tb_next");
     text += " (at " +

@@ -171,7 +171,8 @@ TEST(Journal, DamagedLinesAreSkippedAndOnlyTheirTrialsRunAgain) {
   EXPECT_EQ(resumed.ran, 3u);
   EXPECT_EQ(resumed.resumed, 9u);
   ASSERT_EQ(warnings.size(), 3u);
-  EXPECT_NE(warnings[0].find("journal.jsonl:4: a damaged line (not valid JSON)"), std::string::npos)
+  EXPECT_NE(warnings[0].find("journal.jsonl:4: a damaged line (not valid JSON: parse error"),
+            std::string::npos)
       << warnings[0];
   EXPECT_NE(warnings[1].find("journal.jsonl:6: a damaged line"), std::string::npos) << warnings[1];
   EXPECT_NE(warnings[2].find("journal.jsonl:13: a partial last line"), std::string::npos)
@@ -179,6 +180,34 @@ TEST(Journal, DamagedLinesAreSkippedAndOnlyTheirTrialsRunAgain) {
   EXPECT_EQ(warnings, resumed.warnings);
   EXPECT_EQ(untimed(resumed.results.trials), untimed(whole.results.trials));
   EXPECT_EQ(untimed(load_results(damaged.path).trials), untimed(whole.results.trials));
+}
+
+// A line nested 100000 deep used to overflow the stack of `run`; it is a damaged line.
+TEST(Journal, ALineNestedTooDeepIsADamagedLine) {
+  TemporaryDirectory reference("deep-reference"), damaged("deep");
+  const CampaignSpec spec = parse_campaign(kCampaign, "journal.toml");
+  const CampaignRun whole = run(spec, reference.path);
+  ASSERT_TRUE(whole.complete);
+  auto lines = lines_of(reference.path / "journal.jsonl");
+  ASSERT_EQ(lines.size(), 13u);
+  lines[2] = "{\"machine\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  {
+    std::ofstream out(damaged.path / "journal.jsonl", std::ios::binary);
+    for (const auto& line : lines)
+      out << line << '\n';
+  }
+  RunnerOptions options;
+  options.out_dir = damaged.path;
+  const CampaignRun resumed = run_campaign(spec, options);
+  ASSERT_TRUE(resumed.complete);
+  EXPECT_EQ(resumed.ran, 1u);
+  EXPECT_EQ(resumed.resumed, 11u);
+  ASSERT_EQ(resumed.warnings.size(), 1u);
+  EXPECT_NE(resumed.warnings[0].find(
+                "journal.jsonl:3: a damaged line (not valid JSON: nested deeper than 64"),
+            std::string::npos)
+      << resumed.warnings[0];
+  EXPECT_EQ(untimed(resumed.results.trials), untimed(whole.results.trials));
 }
 
 TEST(Journal, ADamagedHeaderIsRefused) {

@@ -114,6 +114,13 @@ TEST(Results, BadFilesAreNamedWithTheFault) {
   EXPECT_NE(message.find(file.string() + ": trial 1: "), std::string::npos) << message;
   EXPECT_NE(message.find("evaluations"), std::string::npos) << message;
 
+  // A machine description nested 100000 deep (200 KB) used to overflow the stack when copied.
+  std::ofstream(file) << R"({"format": "gfobench-results/1", "machine": )"
+                      << std::string(100000, '[') << std::string(100000, ']') << "}";
+  EXPECT_NE(load_error(file).find(file.string() + ": not valid JSON: nested deeper than 64"),
+            std::string::npos)
+      << load_error(file);
+
   json = to_json(example());
   json["campaign"]["budget"] = "lots";
   std::ofstream(file) << json.dump();

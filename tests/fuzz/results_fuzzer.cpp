@@ -11,10 +11,16 @@
 #include <nlohmann/json.hpp>
 
 #include <gfo/campaign/results.hpp>
+#include <gfo/common/json_parse.hpp>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const nlohmann::json json = nlohmann::json::parse(data, data + size, nullptr, false);
-  if (json.is_discarded()) return 0;
+  // As load_results reads a file: through parse_json, which bounds the nesting depth.
+  nlohmann::json json;
+  try {
+    json = gfo::parse_json({reinterpret_cast<const char*>(data), size});
+  } catch (const gfo::JsonParseError&) {
+    return 0;
+  }
   gfo::campaign::ResultSet results;
   try {
     results = gfo::campaign::result_set_from_json(json, "fuzz");

@@ -51,8 +51,7 @@ std::vector<Row> coco_rows() {
   std::ifstream file(data_path("coco-bbob-d5-d20.tsv"));
   if (!file) {
     ADD_FAILURE() << "BBOB reference data not found: " << data_path("coco-bbob-d5-d20.tsv")
-                  << " (COCO's values; configure with -DGFO_BBOB_DATA_DIR=<folder> if it lives "
-                     "elsewhere)";
+                  << " (COCO's values, committed in tests/data/bbob/)";
     return rows;
   }
   std::string line;

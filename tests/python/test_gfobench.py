@@ -275,6 +275,28 @@ class SolveTest(unittest.TestCase):
         self.assertEqual(info["summary"], "uniform samples")
         self.assertEqual(info["options"][0]["name"], "batch")
 
+    def test_a_function_of_the_wrong_signature_gives_a_failed_result(self):
+        class NotASolver:
+            pass
+
+        wrong = {"test-no-arguments": lambda: None, "test-builtin": len,
+                 "test-class": NotASolver, "test-three-arguments": lambda a, b, c: None}
+        for name, function in wrong.items():
+            gfobench.register_solver(name, function, replace=True)
+            r = gfobench.solve("branin", name, budget=10, seed=1)
+            self.assertEqual(r.termination, "failed", name)
+            self.assertIn("TypeError", r.message, name)
+            self.assertEqual(r.evaluations, 0, name)
+
+    def test_a_results_file_nested_too_deep_is_refused(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "results.json")
+            with open(path, "w") as out:
+                out.write('{"format": "gfobench-results-1", "machine": ' + "[" * 100000 +
+                          "]" * 100000 + "}")
+            with self.assertRaisesRegex(RuntimeError, "nested deeper than 64"):
+                gfobench.load_results(path)
+
     def test_registration_is_checked(self):
         with self.assertRaisesRegex(ValueError, "already registered"):
             gfobench.register_solver("test-failing", failing_solver)

@@ -275,6 +275,22 @@ TEST(Cmaes, MaxRestartsEndsTheRunAfterThatManyRestarts) {
   EXPECT_NE(result.message.find("after 2 restarts"), std::string::npos) << result.message;
 }
 
+// The first run's n x n matrices (five of them) and lambda x n samples pass 4 GiB between
+// n = 10352 and 10353 (lambda = 4 + floor(3 ln n) = 31); at n = 100000 the run used to end in a
+// bare std::bad_alloc after allocating for seconds.
+TEST(Cmaes, PrecheckRefusesAWorkingSetAbove4GiB) {
+  const auto solver = make_solver("cmaes");
+  EXPECT_FALSE(solver->precheck(10352).has_value());
+  const auto refusal = solver->precheck(10353);
+  ASSERT_TRUE(refusal.has_value());
+  EXPECT_NE(refusal->find("cmaes: the dimension is 10353 (lambda 31)"), std::string::npos)
+      << *refusal;
+  const RunResult result = run(make_problem("sphere-100000"), {}, 3, 1);
+  EXPECT_EQ(result.termination, Termination::failed);
+  EXPECT_EQ(result.evaluations, 0u);
+  EXPECT_NE(result.message.find("above the limit of 4 GiB"), std::string::npos) << result.message;
+}
+
 TEST(Cmaes, RestartsGoOnUntilTheBudget) {
   for (const std::string restarts : {"ipop", "bipop"}) {
     const RunResult result = run(make_problem("sphere-4"), {{"restarts", restarts}}, 30000, 1);

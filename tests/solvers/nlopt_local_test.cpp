@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include <gfo/problems/registry.hpp>
@@ -122,6 +124,40 @@ TEST(NloptMlslLds, RefusesWhatIsNotItsOption) {
   EXPECT_THROW(make_solver("nlopt-mlsl-lds", {{"restarts", "false"}}), std::invalid_argument);
   EXPECT_THROW(make_solver("nlopt-bobyqa", {{"population", "10"}}), std::invalid_argument);
   EXPECT_THROW(make_solver("nlopt-bobyqa", {{"local_method", "sbplx"}}), std::invalid_argument);
+}
+
+// The working space the methods' own sources document, 8 bytes a double, against the 4 GiB cap:
+// COBYLA's n(3n + 2m + 11) + 4m + 6 with m = 2n (NLopt makes each finite bound a constraint)
+// passes it between n = 8756 and 8757; BOBYQA's (npt + 5)(npt + n) + 3n(n + 5)/2 with
+// npt = 2n + 1 between 8458 and 8459; Nelder-Mead's (n + 1)^2 + 3n between 23167 and 23168.
+// Past the cap COBYLA's int arithmetic on that size overflows and NLopt crashed the process.
+TEST(NloptLocal, PrecheckRefusesWorkingSpaceAbove4GiB) {
+  const std::vector<std::tuple<std::string, std::size_t>> largest = {
+      {"nlopt-cobyla", 8756}, {"nlopt-bobyqa", 8458}, {"nlopt-neldermead", 23167}};
+  for (const auto& [id, n] : largest) {
+    const auto solver = make_solver(id);
+    EXPECT_FALSE(solver->precheck(n).has_value()) << id << " at " << n;
+    const auto refusal = solver->precheck(n + 1);
+    ASSERT_TRUE(refusal.has_value()) << id << " at " << n + 1;
+    EXPECT_NE(refusal->find(id + ": the dimension is " + std::to_string(n + 1)), std::string::npos)
+        << *refusal;
+    EXPECT_NE(refusal->find("above the limit of 4 GiB"), std::string::npos) << *refusal;
+  }
+  EXPECT_FALSE(make_solver("nlopt-sbplx")->precheck(100000).has_value());
+  // MLSL holds its local method's working space.
+  const auto mlsl = make_solver("nlopt-mlsl-lds", {{"local_method", "cobyla"}});
+  EXPECT_FALSE(mlsl->precheck(8756).has_value());
+  ASSERT_TRUE(mlsl->precheck(8757).has_value());
+  EXPECT_NE(mlsl->precheck(8757)->find("local_method is cobyla"), std::string::npos);
+}
+
+// solve() (the CLI's, Python's and the studio's way to a trial) fails a refused trial before
+// NLopt allocates anything: it used to crash inside COBYLA at n = 50000.
+TEST(NloptLocal, ARefusedDimensionIsAFailedTrialWithoutEvaluations) {
+  const RunResult result = run("nlopt-cobyla", "sphere-50000", 3, 1);
+  EXPECT_EQ(result.termination, Termination::failed);
+  EXPECT_EQ(result.evaluations, 0u);
+  EXPECT_NE(result.message.find("above the limit of 4 GiB"), std::string::npos) << result.message;
 }
 
 TEST(NloptLocal, SameSeedSameRunAcrossRestarts) {

@@ -252,13 +252,17 @@ TEST(NloptOptions, ValidateNamesFieldAndValue) {
 }
 
 TEST(NloptCrs2, PopulationTooSmallForTheDimensionFailsClearly) {
-  // CRS2 needs at least n + 1 points; NLopt refuses less, which becomes a failed run.
+  // CRS2 needs at least n + 1 points (NLopt's crs.c returns INVALID_ARGS for less); the
+  // precheck that solve() asks first fails the run with that rule, before NLopt is called.
   RunOptions options;
   options.budget = 100;
   const RunResult result = run("nlopt-crs2", local_sphere(5), options, {{"population", "3"}});
   EXPECT_EQ(result.termination, Termination::failed);
-  EXPECT_NE(result.message.find("nlopt-crs2"), std::string::npos) << result.message;
-  EXPECT_NE(result.message.find("INVALID_ARGS"), std::string::npos) << result.message;
+  EXPECT_EQ(result.evaluations, 0u);
+  EXPECT_NE(result.message.find("nlopt-crs2: population is 3"), std::string::npos)
+      << result.message;
+  EXPECT_NE(result.message.find("needs at least dimension + 1 = 6"), std::string::npos)
+      << result.message;
 }
 
 // min (x1 - 2)^2 + (x2 - 1)^2 subject to x1 + x2 <= 2 and x1 - x2 <= 1 on [-3, 3]^2: the free

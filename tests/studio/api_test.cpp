@@ -121,6 +121,11 @@ TEST_F(StudioApi, RefusesBadJson) {
                             R"({"problem": "branin", "solver": "ga", "budgte": 10})");
   EXPECT_EQ(field.status, 400);
   EXPECT_TRUE(mentions(field.body, "unknown field 'budgte'")) << field.body;
+  const Answer deep =
+      post("/api/sessions/" + s + "/runs",
+           "{\"problem\": " + std::string(1500, '[') + std::string(1500, ']') + "}");
+  EXPECT_EQ(deep.status, 400);
+  EXPECT_TRUE(mentions(deep.body, "nested deeper than 64")) << deep.body;
 }
 
 TEST_F(StudioApi, RefusesAnUnknownProblemOrSolver) {

@@ -131,6 +131,9 @@ class Cmaes final : public Solver {
   using Options = CmaesOptions;
   explicit Cmaes(const Options& options = {});
   std::string minimize(Evaluator& evaluator, std::uint64_t seed) const override;
+  // The first run's working set is capped: its n x n matrices (C, B, B D and the
+  // eigensolver's two) and the lambda x n samples.
+  std::optional<std::string> precheck(std::size_t dimension) const override;
 
  private:
   Options options_;

@@ -100,6 +100,9 @@ std::optional<std::string> memory_precheck(std::string_view solver, std::string_
                                            std::string_view value, double bytes);
 
 // Runs one trial. Never throws for a failing objective or solver: see RunResult::termination.
+// A solver whose precheck refuses the problem's dimension fails the trial with that refusal,
+// before anything is allocated or evaluated; std::bad_alloc during the run fails it as "out of
+// memory".
 RunResult solve(const Problem& problem, const Solver& solver, const RunOptions& options);
 
 // One line: "ga on branin: best 0.397887 after 1000 evaluations (budget exhausted), 0.01 s".
