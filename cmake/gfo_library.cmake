@@ -20,6 +20,15 @@ set(GFO_COMPILE_DEFINITIONS EIGEN_DONT_VECTORIZE)
 if(GFO_NATIVE)
   list(APPEND GFO_COMPILE_OPTIONS -march=native)
 endif()
+# A known slowdown, for checking the timing and cost comparisons (gfobench compare-builds,
+# scripts/instruction-count.sh): the Evaluator calls the objective once more every N
+# evaluations, its value discarded and its time counted in objective_seconds, so the objective's
+# work grows by exactly 1/N. Being a flag, it is recorded in results.json's compiler_flags.
+set(GFO_EXTRA_OBJECTIVE_EVERY 0 CACHE STRING
+  "Call the objective once more every N evaluations (a known slowdown of 1/N); 0: off")
+if(GFO_EXTRA_OBJECTIVE_EVERY GREATER 0)
+  list(APPEND GFO_COMPILE_OPTIONS -DGFO_EXTRA_OBJECTIVE_EVERY=${GFO_EXTRA_OBJECTIVE_EVERY})
+endif()
 if(GFO_WARNINGS_AS_ERRORS)
   list(APPEND GFO_COMPILE_OPTIONS -Werror)
 endif()

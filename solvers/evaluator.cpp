@@ -24,6 +24,23 @@ Evaluator::Evaluator(const Problem& problem, const StopRules& rules)
 
 namespace {
 
+// GFO_EXTRA_OBJECTIVE_EVERY (cmake/gfo_library.cmake): a build with a known slowdown, whose
+// every N-th evaluation calls the objective twice. Off (0) in every ordinary build.
+#ifndef GFO_EXTRA_OBJECTIVE_EVERY
+#define GFO_EXTRA_OBJECTIVE_EVERY 0
+#endif
+constexpr std::uint64_t kExtraObjectiveEvery = GFO_EXTRA_OBJECTIVE_EVERY;
+
+// Whether the evaluation numbered `number` (1-based) calls the objective once more.
+constexpr bool repeats_objective(std::uint64_t number) {
+  return kExtraObjectiveEvery > 0 && number % kExtraObjectiveEvery == 0;
+}
+
+[[maybe_unused]] void discard(double value) {
+  volatile double sink = value;  // the repeated call may not be optimised away
+  (void)sink;
+}
+
 // The error of check_point, out of its way: building the messages would otherwise make the
 // check, which runs for every evaluation, save and restore registers every time.
 [[noreturn, gnu::cold, gnu::noinline]] void refuse_point(const Problem& problem,
@@ -105,6 +122,8 @@ Evaluator::PointValues Evaluator::evaluate_point(std::span<const double> x, std:
   double f;
   try {
     f = problem_.objective(x);
+    if constexpr (kExtraObjectiveEvery > 0)
+      if (repeats_objective(evaluations_ + 1)) discard(problem_.objective(x));
     if (problem_.is_constrained()) problem_.constraints(x, g);
   } catch (...) {
     ++evaluations_;  // a failed evaluation is still spent
@@ -147,6 +166,10 @@ void Evaluator::evaluate_batch(std::span<const double> xs, std::span<double> val
         problem_.constraints(points.subspan(done * n, n),
                              std::span<double>(g).subspan(done * m, m));
     }
+    if constexpr (kExtraObjectiveEvery > 0)
+      for (std::size_t i = 0; i < count; ++i)
+        if (repeats_objective(evaluations_ + i + 1))
+          discard(problem_.objective(points.subspan(i * n, n)));
   } catch (...) {
     // What was evaluated before the failure is kept; the failing point is spent too.
     objective_seconds_ += std::chrono::duration<double>(Clock::now() - begin).count();
