@@ -12,8 +12,8 @@ mkdir -p "$work"
 binaries=(build/cli/gfobench)
 for level in x86-64-v2 x86-64-v3; do
   cmake -S . -B "build-$level" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGFO_NATIVE=OFF \
-    -DCMAKE_CXX_FLAGS="-march=$level" -DGFO_BUILD_TESTS=OFF -DGFO_BUILD_BENCHMARKS=OFF \
-    -DGFO_INSTALL=OFF >/dev/null
+    -DCMAKE_CXX_FLAGS="-march=$level" -DGFO_BUILD_TESTS=OFF -DGFO_BUILD_BENCHMARKS=ON \
+    -DGFO_BUILD_PYTHON=OFF -DGFO_INSTALL=OFF >/dev/null
   cmake --build "build-$level" -j "$(nproc)" --target gfobench
   binaries+=("build-$level/cli/gfobench")
 done
@@ -40,3 +40,10 @@ for binary in "${binaries[@]}"; do
   results+=("$work/$name/results.json")
 done
 python3 tests/determinism/same_trials.py "${results[@]}"
+
+# Instruction counts (docs/instruction-counts.md) are the same in two runs of one binary. On the
+# x86-64-v3 build, which valgrind runs on any x86-64 CPU (it cannot run AVX-512, which the
+# native build may use).
+cmake --build build-x86-64-v3 -j "$(nproc)" --target instruction_count
+python3 tests/cost/same_counts_test.py scripts/instruction-count.sh build-x86-64-v3 \
+  "$work/cost"

@@ -7,7 +7,7 @@ packages=(
   libnlopt-cxx-dev libeigen3-dev libbenchmark-dev libgtest-dev libgmock-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libpagmo-dev
-  gnuplot-nox
+  gnuplot-nox valgrind
   pybind11-dev python3-dev python3-numpy python3-scipy
   libcpp-httplib-dev
 )
