@@ -3,6 +3,7 @@ gfo_library(campaign
   analysis.cpp
   campaign_spec.cpp
   campaign_file.cpp
+  conditions.cpp
   machine.cpp
   merge.cpp
   results.cpp

@@ -36,7 +36,7 @@ std::map<std::string, std::string> untimed_fields(const Trial& trial) {
   const nlohmann::json json = to_json(trial);
   for (const auto& [key, value] : json.items())
     if (key != "wall_seconds" && key != "cpu_seconds" && key != "objective_seconds" &&
-        key != "host" && key != "rank")
+        key != "host" && key != "rank" && key != "block")
       fields[key] = value.dump();
   return fields;
 }
@@ -79,10 +79,20 @@ ResultSet merge_results(const std::vector<NamedResults>& sets) {
     return set.machine.is_object() ? set.machine.value("executable_fingerprint", nlohmann::json())
                                    : nlohmann::json();
   };
+  // Each set's conditions blocks follow those of the sets before it, renumbered, and its
+  // trials' blocks with them.
+  std::map<const std::string*, std::size_t> block_offset;
+  std::size_t next_block = 0;
   for (const auto& part : sets) {
     // Named references, not a structured binding: the lambdas below capture them.
     const std::string& source = part.source;
     const ResultSet& results = part.results;
+    block_offset[&source] = next_block;
+    for (ConditionsBlock block : results.conditions.blocks) {
+      block.index += next_block;
+      merged.conditions.blocks.push_back(block);
+    }
+    if (!results.conditions.empty()) next_block += results.conditions.blocks.back().index + 1;
     const CampaignSpec& spec = results.campaign;
     campaign.file += " " + source;
     const auto mismatch = [&](const std::string& what, const nlohmann::json& theirs,
@@ -199,6 +209,7 @@ ResultSet merge_results(const std::vector<NamedResults>& sets) {
       continue;
     }
     merged.trials.push_back(*found->second.first);
+    if (auto& block = merged.trials.back().block) *block += block_offset.at(found->second.second);
   }
   if (missing_count != 0) {
     std::string list;

@@ -125,6 +125,7 @@ nlohmann::json to_json(const Trial& trial) {
   json["evaluations_to_target"] = hits;
   if (trial.host) json["host"] = *trial.host;
   if (trial.rank) json["rank"] = *trial.rank;
+  if (trial.block) json["block"] = *trial.block;
   return json;
 }
 
@@ -148,6 +149,7 @@ Trial trial_from_json(const nlohmann::json& json) {
     }
     if (json.contains("host")) trial.host = json.at("host").get<std::string>();
     if (json.contains("rank")) trial.rank = whole_number<int>(json.at("rank"), "rank");
+    if (json.contains("block")) trial.block = whole_number<std::size_t>(json.at("block"), "block");
   } catch (const nlohmann::json::exception& error) {
     throw std::invalid_argument(describe_json_error(error));
   }
@@ -163,6 +165,7 @@ nlohmann::json to_json(const ResultSet& results) {
                          {"campaign", to_json(results.campaign)},
                          {"trials", trials}};
   if (!results.machines.empty()) json["machines"] = results.machines;
+  if (!results.conditions.empty()) json["conditions"] = to_json(results.conditions);
   return json;
 }
 
@@ -184,6 +187,13 @@ ResultSet result_set_from_json(const nlohmann::json& json, const std::string& so
       throw fail("\"machines\" must be a list of host descriptions");
     for (const auto& machine : json.at("machines"))
       results.machines.push_back(machine);
+  }
+  if (json.contains("conditions")) {
+    try {
+      results.conditions = conditions_from_json(json.at("conditions"));
+    } catch (const std::exception& error) {
+      throw fail("conditions: " + describe_json_error(error));
+    }
   }
   if (!json.contains("campaign")) throw fail("no \"campaign\" object");
   try {
@@ -243,6 +253,8 @@ void save_results_atomically(const ResultSet& results, const std::filesystem::pa
   text += "\"machine\": " + results.machine.dump(1) + ",\n";
   if (!results.machines.empty())
     text += "\"machines\": " + nlohmann::json(results.machines).dump(1) + ",\n";
+  if (!results.conditions.empty())
+    text += "\"conditions\": " + to_json(results.conditions).dump(1) + ",\n";
   text += "\"campaign\": " + to_json(results.campaign).dump(1) + ",\n\"trials\": [";
   for (std::size_t i = 0; i < results.trials.size(); ++i)
     text += (i == 0 ? "\n" : ",\n") + to_json(results.trials[i]).dump();

@@ -261,6 +261,29 @@ std::vector<nlohmann::json> record_machines(const std::filesystem::path& path,
   return machines;
 }
 
+// OUT/conditions.jsonl: one conditions block (conditions.hpp) per line, appended as each
+// closes, over every call of run into OUT. A damaged line is skipped: its block is lost, and
+// the trials that name it are compared as trials without conditions.
+Conditions read_conditions(const std::filesystem::path& path,
+                           const std::function<void(const std::string&)>& warn) {
+  Conditions conditions;
+  if (!std::filesystem::exists(path)) return conditions;
+  std::istringstream in(read_file(path));
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    try {
+      ConditionsBlock block = conditions_block_from_json(parse_json(line));
+      if (!conditions.blocks.empty() && block.index <= conditions.blocks.back().index)
+        throw std::invalid_argument("out of order");
+      conditions.blocks.push_back(std::move(block));
+    } catch (const std::exception& error) {
+      warn(path.string() + ":" + std::to_string(number) + ": not a conditions block (" +
+           error.what() + "); it is skipped");
+    }
+  }
+  return conditions;
+}
+
 Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& solver,
                 std::size_t solver_index, std::uint64_t repetition) {
   const SolverEntry& entry = spec.solvers[solver_index];
@@ -385,6 +408,24 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
       options.out_dir / "machines.jsonl",
       options.machines.empty() ? std::vector{host_description()} : options.machines, warn);
 
+  // The machine's conditions while this call's trials run, appended to OUT/conditions.jsonl
+  // block by block after those of earlier calls.
+  const auto conditions_path = options.out_dir / "conditions.jsonl";
+  std::mutex conditions_mutex;  // guards conditions, written from the monitor's thread
+  Conditions conditions = read_conditions(conditions_path, warn);
+  std::optional<ConditionsMonitor> monitor;
+  if (options.measure_conditions && !pending.empty()) {
+    const std::size_t first = conditions.empty() ? 0 : conditions.blocks.back().index + 1;
+    const std::size_t run = conditions.empty() ? 0 : conditions.blocks.back().run + 1;
+    monitor.emplace(first, run, [&](const ConditionsBlock& block) {
+      const Descriptor file(
+          ::open(conditions_path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644));
+      if (file.get() >= 0) append_line(file.get(), to_json(block).dump() + "\n", conditions_path);
+      std::lock_guard guard(conditions_mutex);
+      conditions.blocks.push_back(block);
+    });
+  }
+
   std::mutex mutex;  // guards done, the journal, the counters and progress
   std::size_t finished = outcome.resumed;
   std::atomic<std::size_t> next{0};
@@ -402,6 +443,7 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
         if (slot >= pending.size()) break;
         const std::size_t index = pending[slot];
         const TrialKey key = trial_key(spec, index);
+        const auto block = monitor ? std::optional(monitor->current_block()) : std::nullopt;
         Trial trial;
         if (remote_slot) {
           trial = options.run_remote(*remote_slot, index);
@@ -411,6 +453,7 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
           trial.host = host;
           trial.rank = options.rank;
         }
+        trial.block = block;
         const std::string line = to_json(trial).dump() + "\n";
         std::lock_guard guard(mutex);
         append_line(journal_file->get(), line, outcome.journal);
@@ -439,10 +482,12 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
   for (auto& thread : threads)
     thread.join();
   journal_file.reset();
+  monitor.reset();  // closes the last block
   if (failure) std::rethrow_exception(failure);
 
   outcome.results.campaign = spec;
   outcome.results.machines = machines;
+  outcome.results.conditions = std::move(conditions);
   for (auto& trial : done)
     if (trial) outcome.results.trials.push_back(std::move(*trial));
   // A stop asked for while the last trials ran is honoured too: the results are not written.

@@ -135,7 +135,9 @@ void add_report_commands(CLI::App& app) {
       "results, different budgets); 3 inconclusive (no regression found, but at these "
       "repetition counts some test cannot reach significance after Holm's correction). Times "
       "measured on different machines (CPU, cores, OS, compiler, flags, libraries) are shown "
-      "but never a regression unless --compare-times-across-machines");
+      "but never a regression unless --compare-times-across-machines; so are times measured "
+      "under different conditions (the load and calibration recorded through each run; see "
+      "results/README.md) unless --compare-times-across-conditions");
   command->add_option("BASE", compare->base, "result file or folder of the reference run")
       ->required();
   command->add_option("NEW", compare->next, "result file or folder of the run to check")
@@ -159,6 +161,10 @@ void add_report_commands(CLI::App& app) {
   command->add_flag("--compare-times-across-machines",
                     compare->options.compare_times_across_machines,
                     "test times even when BASE and NEW ran on different machines");
+  command->add_flag("--compare-times-across-conditions",
+                    compare->options.compare_times_across_conditions,
+                    "test times even when BASE and NEW ran under different conditions (load, "
+                    "calibration) or one has none recorded");
   command->add_option("--out", compare->out, "write the output to this file instead");
   command->callback([compare] { run_compare(*compare); });
 

@@ -1,6 +1,7 @@
 # Regression tracking and reports: compare, report, history.
 gfo_library(report
   compare.cpp
+  conditions_verdict.cpp
   gnuplot.cpp
   history.cpp
   html_report.cpp

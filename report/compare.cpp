@@ -11,6 +11,7 @@
 
 #include <gfo/campaign/analysis.hpp>
 #include <gfo/campaign/machine.hpp>
+#include <gfo/report/conditions_verdict.hpp>
 #include <gfo/report/value_format.hpp>
 
 namespace gfo::report {
@@ -73,9 +74,56 @@ bool no_difference(std::vector<double> a, std::vector<double> b, double toleranc
          std::all_of(b.begin(), b.end(), [&](double v) { return tied(v, smallest, tolerance); });
 }
 
+double median(std::vector<double> values) {
+  if (values.empty()) return kNaN;
+  std::sort(values.begin(), values.end());
+  const std::size_t m = values.size() / 2;
+  return values.size() % 2 ? values[m] : 0.5 * (values[m - 1] + values[m]);
+}
+
+// Each trial's block calibration (ConditionsBlock::calibration_seconds), in the group's trial
+// order; empty when a trial has no block with a calibration.
+std::vector<double> block_calibrations(const campaign::GroupAnalysis& group,
+                                       const campaign::Conditions& conditions) {
+  std::map<std::size_t, double> of_block;
+  for (const auto& block : conditions.blocks)
+    of_block[block.index] = block.calibration_seconds();
+  std::vector<double> calibrations;
+  for (const auto* trial : group.trials) {
+    const auto found = trial->block ? of_block.find(*trial->block) : of_block.end();
+    if (found == of_block.end() || !(found->second > 0)) return {};
+    calibrations.push_back(found->second);
+  }
+  return calibrations;
+}
+
+// The blocks a group's trials started in, each once.
+std::vector<std::size_t> blocks_of(const campaign::GroupAnalysis& group) {
+  std::set<std::size_t> blocks;
+  for (const auto* trial : group.trials)
+    if (trial->block) blocks.insert(*trial->block);
+  return {blocks.begin(), blocks.end()};
+}
+
+// median(values / calibrations) of NEW over BASE's; NaN when either lacks calibrations.
+double normalised_ratio(const std::vector<double>& base_values,
+                        const std::vector<double>& base_calibrations,
+                        const std::vector<double>& new_values,
+                        const std::vector<double>& new_calibrations) {
+  if (base_calibrations.size() != base_values.size() || base_values.empty() ||
+      new_calibrations.size() != new_values.size() || new_values.empty())
+    return kNaN;
+  std::vector<double> b, n;
+  for (std::size_t i = 0; i < base_values.size(); ++i)
+    b.push_back(base_values[i] / base_calibrations[i]);
+  for (std::size_t i = 0; i < new_values.size(); ++i)
+    n.push_back(new_values[i] / new_calibrations[i]);
+  return ratio_of(median(n), median(b));
+}
+
 MeasureComparison measure(std::string name, MeasureKind kind, const campaign::Sample& base_sample,
                           const campaign::Sample& new_sample, const CompareOptions& options,
-                          bool times_compared) {
+                          const std::string& not_comparable) {
   MeasureComparison m;
   m.measure = std::move(name);
   m.kind = kind;
@@ -84,7 +132,8 @@ MeasureComparison measure(std::string name, MeasureKind kind, const campaign::Sa
   m.base_median = base_sample.quartiles.median;
   m.new_median = new_sample.quartiles.median;
   m.ratio = ratio_of(m.new_median, m.base_median);
-  m.comparable = kind == MeasureKind::quality || times_compared;
+  m.comparable = kind == MeasureKind::quality || not_comparable.empty();
+  if (!m.comparable) m.not_comparable = not_comparable;
   m.identical = no_difference(m.base_values, m.new_values, options.tie_tolerance);
   m.tested = m.comparable;
   m.minimum_p = minimum_p_value(m.new_values.size(), m.base_values.size());
@@ -151,7 +200,7 @@ std::string options_text(const std::string& id, const ParameterMap& options) {
 
 std::string verdict(const MeasureComparison& m) {
   if (m.identical) return "identical";
-  if (!m.comparable) return "not comparable (other machine)";
+  if (!m.comparable) return "not comparable (" + m.not_comparable + ")";
   if (m.regression) return "REGRESSION";
   if (m.significant && m.change == Change::better) return "better";
   if (m.significant && m.change == Change::worse) return "worse, within ratio";
@@ -175,10 +224,21 @@ nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
+nlohmann::json summary_json(const campaign::ConditionsSummary& s) {
+  return {{"blocks", s.blocks},
+          {"duration_seconds", s.duration_seconds},
+          {"calibration_seconds", number_or_null(s.calibration_seconds)},
+          {"arithmetic_seconds", number_or_null(s.arithmetic_seconds)},
+          {"calibration_spread", number_or_null(s.calibration_spread)},
+          {"load_average", number_or_null(s.load_average)},
+          {"other_cpu", number_or_null(s.other_cpu)},
+          {"steal", number_or_null(s.steal)}};
+}
+
 std::vector<std::vector<std::string>> measure_rows(const Comparison& c) {
   std::vector<std::vector<std::string>> rows = {{"problem", "solver", "identical", "measure",
-                                                 "base median", "new median", "ratio", "p",
-                                                 "p (Holm)", "verdict"}};
+                                                 "base median", "new median", "ratio", "calibrated",
+                                                 "p", "p (Holm)", "verdict"}};
   for (const auto& pair : c.pairs) {
     bool first = true;
     for (const auto& m : pair.measures) {
@@ -187,13 +247,14 @@ std::vector<std::vector<std::string>> measure_rows(const Comparison& c) {
            first ? std::to_string(pair.identical_trials) + "/" + std::to_string(pair.matched_trials)
                  : "",
            m.measure, format_value(m.base_median, 6), format_value(m.new_median, 6),
-           format_value(m.ratio, 3), format_value(m.test.p_value, 3), format_value(m.p_adjusted, 3),
-           verdict(m)});
+           format_value(m.ratio, 3),
+           m.kind == MeasureKind::time ? format_value(m.normalised_ratio, 3) : "",
+           format_value(m.test.p_value, 3), format_value(m.p_adjusted, 3), verdict(m)});
       first = false;
     }
     if (pair.base_failures > 0 || pair.new_failures > 0)
       rows.push_back({"", "", "", "failed or infeasible trials", std::to_string(pair.base_failures),
-                      std::to_string(pair.new_failures), "", "", "",
+                      std::to_string(pair.new_failures), "", "", "", "",
                       pair.failure_regression ? "REGRESSION" : "no more than in BASE"});
   }
   return rows;
@@ -210,6 +271,64 @@ std::vector<std::string> machine_lines(const Comparison& c) {
   for (const auto& difference : c.machine_differences)
     lines.push_back("  " + difference);
   return lines;
+}
+
+// The two sets' conditions side by side.
+std::vector<std::vector<std::string>> conditions_rows(const Comparison& c) {
+  const auto& b = c.base_conditions;
+  const auto& n = c.new_conditions;
+  const auto ms = [](double seconds) { return format_value(seconds * 1000.0, 3) + " ms"; };
+  const auto plain = [](double value) { return format_value(value, 3); };
+  return {
+      {"conditions", "BASE", "NEW"},
+      {"blocks (s)", std::to_string(b.blocks) + " (" + format_value(b.duration_seconds, 3) + ")",
+       std::to_string(n.blocks) + " (" + format_value(n.duration_seconds, 3) + ")"},
+      {"calibration, objective", ms(b.calibration_seconds), ms(n.calibration_seconds)},
+      {"calibration, arithmetic", ms(b.arithmetic_seconds), ms(n.arithmetic_seconds)},
+      {"calibration spread", plain(b.calibration_spread), plain(n.calibration_spread)},
+      {"load average", plain(b.load_average), plain(n.load_average)},
+      {"other processes (cores)", plain(b.other_cpu), plain(n.other_cpu)},
+      {"steal (cores)", plain(b.steal), plain(n.steal)}};
+}
+
+// The verdict on conditions: a line, then the reasons.
+std::vector<std::string> conditions_lines(const Comparison& c) {
+  std::size_t pairs_apart = 0;
+  for (const auto& pair : c.pairs)
+    pairs_apart += pair.conditions_differences.empty() ? 0 : 1;
+  std::vector<std::string> lines;
+  if (!c.conditions_differences.empty()) {
+    lines.push_back(
+        std::string("DIFFERENT CONDITIONS: times were measured under other conditions; ") +
+        (c.conditions_compared
+             ? "they are compared all the same (--compare-times-across-conditions)"
+             : "they are shown but not comparable, and never a regression "
+               "(--compare-times-across-conditions to test them)"));
+    for (const auto& reason : c.conditions_differences)
+      lines.push_back("  " + reason);
+  } else if (pairs_apart > 0) {
+    lines.push_back("conditions: the same for the sets as a whole; " + std::to_string(pairs_apart) +
+                    " of " + std::to_string(c.pairs.size()) +
+                    " pairs ran under other conditions, their times " +
+                    (c.options.compare_times_across_conditions
+                         ? "compared all the same (--compare-times-across-conditions)"
+                         : "not comparable (notes below)"));
+  } else {
+    lines.push_back("conditions: the same; times are compared");
+  }
+  return lines;
+}
+
+std::vector<std::string> pair_conditions_notes(const Comparison& c) {
+  std::vector<std::string> notes;
+  for (const auto& pair : c.pairs) {
+    if (pair.conditions_differences.empty()) continue;
+    std::string text = pair.problem + " / " + pair.solver + ": times under other conditions (";
+    for (std::size_t i = 0; i < pair.conditions_differences.size(); ++i)
+      text += (i == 0 ? "" : "; ") + pair.conditions_differences[i];
+    notes.push_back(text + ")");
+  }
+  return notes;
 }
 
 std::string header_line(const Comparison& c) {
@@ -374,6 +493,12 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
   c.budget = base.campaign.budget;
   c.machine_differences = machine_differences(base.machine, next.machine);
   c.times_compared = c.machine_differences.empty() || options.compare_times_across_machines;
+  c.base_conditions = campaign::summarize(base.conditions);
+  c.new_conditions = campaign::summarize(next.conditions);
+  c.conditions_differences =
+      conditions_differences(c.base_conditions, c.new_conditions, options.time_ratio, false);
+  c.conditions_compared =
+      c.conditions_differences.empty() || options.compare_times_across_conditions;
   // Timings of one set that ran on several machines do not compare.
   if (const auto mixed = campaign::mixed_machines_warning(base))
     c.notes.push_back("BASE (" + c.base_source + "): " + *mixed);
@@ -432,10 +557,22 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
     pair.failure_regression =
         !pair.newly_failed_seeds.empty() || pair.new_failures > pair.base_failures;
 
+    // The pair's own conditions: those of the blocks its trials started in.
+    pair.base_conditions = campaign::summarize(base.conditions, blocks_of(b));
+    pair.new_conditions = campaign::summarize(next.conditions, blocks_of(n));
+    if (c.conditions_differences.empty())
+      pair.conditions_differences = conditions_differences(
+          pair.base_conditions, pair.new_conditions, options.time_ratio, true);
+    std::string times_not_comparable;
+    if (!c.times_compared)
+      times_not_comparable = "other machine";
+    else if (!options.compare_times_across_conditions &&
+             !(c.conditions_differences.empty() && pair.conditions_differences.empty()))
+      times_not_comparable = "other conditions";
     const auto add = [&](std::string name, MeasureKind kind, const campaign::Sample& base_sample,
                          const campaign::Sample& new_sample) {
       pair.measures.push_back(
-          measure(std::move(name), kind, base_sample, new_sample, options, c.times_compared));
+          measure(std::move(name), kind, base_sample, new_sample, options, times_not_comparable));
     };
     add("best_f", MeasureKind::quality, b.best_f, n.best_f);
     // Targets of this problem known to both sets, in BASE's order.
@@ -454,6 +591,12 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
     add("cpu_seconds", MeasureKind::time, b.cpu_seconds, n.cpu_seconds);
     add("objective_seconds", MeasureKind::time, b.objective_seconds, n.objective_seconds);
     add("solver_seconds", MeasureKind::time, b.solver_seconds, n.solver_seconds);
+    const auto base_calibrations = block_calibrations(b, base.conditions);
+    const auto new_calibrations = block_calibrations(n, next.conditions);
+    for (auto& m : pair.measures)
+      if (m.kind == MeasureKind::time)
+        m.normalised_ratio =
+            normalised_ratio(m.base_values, base_calibrations, m.new_values, new_calibrations);
     c.pairs.push_back(std::move(pair));
   }
   if (c.pairs.empty())
@@ -482,7 +625,8 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
       if (m.kind == MeasureKind::quality)
         m.regression = m.significant && m.change == Change::worse;
       else
-        m.regression = m.significant && m.change == Change::worse && m.ratio > options.time_ratio;
+        m.regression = m.significant && m.change == Change::worse && m.ratio > options.time_ratio &&
+                       (std::isnan(m.normalised_ratio) || m.normalised_ratio > options.time_ratio);
     }
   }
   return c;
@@ -493,8 +637,13 @@ std::string format_text(const Comparison& c) {
   for (const auto& line : machine_lines(c))
     out += line + "\n";
   if (!out.empty()) out += "\n";
-  out += header_line(c) + "\n" + align_columns(measure_rows(c));
+  out += align_columns(conditions_rows(c));
+  for (const auto& line : conditions_lines(c))
+    out += line + "\n";
+  out += "\n" + header_line(c) + "\n" + align_columns(measure_rows(c));
   for (const auto& note : option_notes(c))
+    out += "note: " + note + "\n";
+  for (const auto& note : pair_conditions_notes(c))
     out += "note: " + note + "\n";
   for (const auto& note : c.notes)
     out += "note: " + note + "\n";
@@ -529,20 +678,31 @@ std::string format_markdown(const Comparison& c) {
   for (const auto& line : regressions)
     out += "- " + line + "\n";
   if (!regressions.empty()) out += "\n";
-  const auto rows = measure_rows(c);
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    out += "|";
-    for (const auto& cell : rows[r])
-      out += " " + cell + " |";
-    out += "\n";
-    if (r == 0) {
+  const auto markdown_table = [&](const std::vector<std::vector<std::string>>& rows,
+                                  std::size_t first_number, std::size_t last_number) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
       out += "|";
-      for (std::size_t i = 0; i < rows[r].size(); ++i)
-        out += i >= 4 && i <= 8 ? " ---: |" : " --- |";
+      for (const auto& cell : rows[r])
+        out += " " + cell + " |";
       out += "\n";
+      if (r == 0) {
+        out += "|";
+        for (std::size_t i = 0; i < rows[r].size(); ++i)
+          out += i >= first_number && i <= last_number ? " ---: |" : " --- |";
+        out += "\n";
+      }
     }
-  }
-  const auto notes = option_notes(c);
+  };
+  markdown_table(conditions_rows(c), 1, 2);
+  out += "\n";
+  const auto conditions = conditions_lines(c);
+  for (std::size_t i = 0; i < conditions.size(); ++i)
+    out += i == 0 ? "**" + conditions[i] + "**\n\n" : "- " + conditions[i].substr(2) + "\n";
+  if (conditions.size() > 1) out += "\n";
+  markdown_table(measure_rows(c), 4, 9);
+  auto notes = option_notes(c);
+  for (const auto& note : pair_conditions_notes(c))
+    notes.push_back(note);
   if (!notes.empty() || !c.notes.empty()) out += "\nNotes:\n\n";
   for (const auto& note : notes)
     out += "- " + note + "\n";
@@ -562,6 +722,7 @@ nlohmann::json to_json(const Comparison& c) {
           {"base_median", number_or_null(m.base_median)},
           {"new_median", number_or_null(m.new_median)},
           {"ratio", number_or_null(m.ratio)},
+          {"normalised_ratio", number_or_null(m.normalised_ratio)},
           {"u_new", m.test.u_first},
           {"method", std::string(to_string(m.test.method))},
           {"ties", m.test.ties},
@@ -570,6 +731,7 @@ nlohmann::json to_json(const Comparison& c) {
           {"change", change_name(m.change)},
           {"identical", m.identical},
           {"comparable", m.comparable},
+          {"not_comparable", m.not_comparable},
           {"tested", m.tested},
           {"minimum_p", m.minimum_p},
           {"underpowered", m.underpowered},
@@ -596,6 +758,7 @@ nlohmann::json to_json(const Comparison& c) {
         {"newly_failed_seeds", pair.newly_failed_seeds},
         {"failure_regression", pair.failure_regression},
         {"regression", pair.regression()},
+        {"conditions_differences", pair.conditions_differences},
         {"measures", measures},
     });
   }
@@ -603,6 +766,11 @@ nlohmann::json to_json(const Comparison& c) {
   return {{"machines_differ", !c.machine_differences.empty()},
           {"machine_differences", c.machine_differences},
           {"times_compared", c.times_compared},
+          {"conditions",
+           {{"base", summary_json(c.base_conditions)},
+            {"new", summary_json(c.new_conditions)},
+            {"differences", c.conditions_differences},
+            {"compared", c.conditions_compared}}},
           {"base", c.base_source},
           {"new", c.new_source},
           {"budget", c.budget},

@@ -14,7 +14,8 @@ inline nlohmann::json untimed(const std::vector<Trial>& trials) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& trial : trials) {
     nlohmann::json json = to_json(trial);
-    for (const char* field : {"wall_seconds", "cpu_seconds", "objective_seconds", "host", "rank"})
+    for (const char* field :
+         {"wall_seconds", "cpu_seconds", "objective_seconds", "host", "rank", "block"})
       json.erase(field);
     list.push_back(json);
   }

@@ -3,7 +3,8 @@
 
 usage: same_trials.py RESULTS.json RESULTS.json [...]
 
-Every trial field but the wall, CPU and objective times and where it ran (host, MPI rank)
+Every trial field but the wall, CPU and objective times and where and when it ran (host, MPI
+rank, conditions block)
 must be equal: best_f, best_x,
 evaluations, evaluations to targets, traces, terminations and messages. Floats are compared by
 their exact value (JSON keeps 17 significant digits, enough to tell any two doubles apart).
@@ -12,7 +13,7 @@ import json
 import sys
 
 TIMINGS = {"wall_seconds", "cpu_seconds", "objective_seconds"}
-WHERE = {"host", "rank"}
+WHERE = {"host", "rank", "block"}
 
 
 def trials(path):

@@ -352,7 +352,10 @@ class CampaignTest(unittest.TestCase):
         _, two = self.run_campaign("determinism", jobs=2, out_name="determinism-2")
         program = os.environ.get("GFOBENCH_PROGRAM")
         command = [program] if program else [sys.executable, "-m", "gfobench"]
-        compared = subprocess.run(command + ["compare", one, two, "--format", "json"],
+        # Conditions are not this test's subject: two sub-second runs are measured under
+        # whatever the machine does, so their times are tested whatever the conditions.
+        compared = subprocess.run(command + ["compare", one, two, "--format", "json",
+                                             "--compare-times-across-conditions"],
                                   capture_output=True, text=True)
         # 3 trials against 3 cannot show a change in time (p >= 2 / C(6, 3) = 0.1): no
         # regression, but inconclusive, exit status 3; the quality measures are identical.

@@ -147,8 +147,26 @@ inline campaign::Trial run_trial(const CampaignSetup& setup, std::size_t problem
   return trial;
 }
 
+// One conditions block (index 0) with a fixed calibration, for result sets whose trials were
+// measured alike by construction: run interleaved in one process, or made up.
+inline campaign::Conditions steady_conditions() {
+  campaign::ConditionsBlock block;
+  block.end_seconds = 1.0;
+  block.load_average = block.other_cpu = block.steal = 0.0;
+  block.calibration_start = block.calibration_end = {0.01, 0.01};
+  return {{block}};
+}
+
+// `set` given steady_conditions, every trial in its block.
+inline void measured_alike(campaign::ResultSet& set) {
+  set.conditions = steady_conditions();
+  for (auto& trial : set.trials)
+    trial.block = 0;
+}
+
 // Runs the campaigns trial by trial in turn (ABBA order: each set goes first as often as last),
-// so that a drift of the machine's speed during the test falls on every set alike.
+// so that a drift of the machine's speed during the test falls on every set alike: their
+// conditions are the same by construction (measured_alike).
 inline std::vector<campaign::ResultSet> run_interleaved(const std::vector<CampaignSetup>& setups) {
   std::vector<campaign::ResultSet> sets;
   for (const auto& setup : setups)
@@ -162,6 +180,8 @@ inline std::vector<campaign::ResultSet> run_interleaved(const std::vector<Campai
           const std::size_t which = turn % 2 == 0 ? k : setups.size() - 1 - k;
           sets[which].trials.push_back(run_trial(setups[which], p, s, r));
         }
+  for (auto& set : sets)
+    measured_alike(set);
   return sets;
 }
 

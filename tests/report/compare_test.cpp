@@ -214,6 +214,7 @@ campaign::ResultSet make(const Synthetic& setup) {
     trial.run.objective_seconds = wall / 2;
     set.trials.push_back(trial);
   }
+  testing::measured_alike(set);
   return set;
 }
 
@@ -362,6 +363,71 @@ TEST(ComparePower, ThreeAgainstThreeIsInconclusive) {
 }
 
 // 5 against 5: 2 / C(10, 5) = 2 / 252 = 0.00794; times 5 tests (best_f and four times) that is
+// NEW ten times slower on a machine that ran the calibration ten times slower too (0.1 s
+// against 0.01 s): the times are not comparable, never a regression; tested anyway, the raw
+// ratio is 10 but the calibrated ratio 1, so it is still no regression.
+TEST(CompareConditions, TimesUnderOtherConditionsAreNotRegressions) {
+  const auto base = make({spread(10, 1.0)});
+  Synthetic slow{spread(10, 1.0)};
+  for (std::size_t i = 0; i < 10; ++i)
+    slow.wall_seconds.push_back(10.0 * (1.0 + static_cast<double>(i) / 100));
+  campaign::ResultSet slow_set = make(slow);
+  const Comparison alike = compare_results(base, slow_set, {});
+  EXPECT_TRUE(measure(alike.pairs.at(0), "wall_seconds").regression);  // the control
+
+  slow_set.conditions.blocks[0].calibration_start.objective_seconds = 0.1;
+  slow_set.conditions.blocks[0].calibration_end.objective_seconds = 0.1;
+  const Comparison c = compare_results(base, slow_set, {});
+  ASSERT_EQ(c.conditions_differences.size(), 1u);
+  EXPECT_NE(c.conditions_differences[0].find("took 10 times as long in NEW"), std::string::npos)
+      << c.conditions_differences[0];
+  const auto& wall = measure(c.pairs.at(0), "wall_seconds");
+  EXPECT_FALSE(wall.comparable);
+  EXPECT_EQ(wall.not_comparable, "other conditions");
+  EXPECT_EQ(c.regressions(), 0u);
+  EXPECT_EQ(exit_status(c), kCompareNoRegression);
+  EXPECT_NE(format_text(c).find("DIFFERENT CONDITIONS"), std::string::npos) << format_text(c);
+  EXPECT_NE(format_text(c).find("not comparable (other conditions)"), std::string::npos);
+
+  CompareOptions forced;
+  forced.compare_times_across_conditions = true;
+  const Comparison tested = compare_results(base, slow_set, forced);
+  const auto& forced_wall = measure(tested.pairs.at(0), "wall_seconds");
+  EXPECT_TRUE(forced_wall.comparable);
+  EXPECT_NEAR(forced_wall.ratio, 10.0, 1e-12);
+  EXPECT_NEAR(forced_wall.normalised_ratio, 1.0, 1e-12);
+  EXPECT_FALSE(forced_wall.regression);
+}
+
+// The sets alike as a whole, but the pair's trials all started in a block where other
+// processes kept 2 cores busy (one second of a 101-second run): that pair's times are not
+// comparable, and a note says why.
+TEST(CompareConditions, APairsOwnBlocksDecide) {
+  const auto base = make({spread(10, 1.0)});
+  Synthetic slow{spread(10, 1.0)};
+  for (std::size_t i = 0; i < 10; ++i)
+    slow.wall_seconds.push_back(10.0 + static_cast<double>(i));
+  campaign::ResultSet busy = make(slow);
+  campaign::ConditionsBlock second = busy.conditions.blocks[0];
+  second.index = 1;
+  second.start_seconds = 100.0;
+  second.end_seconds = 101.0;
+  second.other_cpu = 2.0;
+  busy.conditions.blocks[0].end_seconds = 100.0;
+  busy.conditions.blocks.push_back(second);
+  for (auto& trial : busy.trials)
+    trial.block = 1;
+  const Comparison c = compare_results(base, busy, {});
+  EXPECT_TRUE(c.conditions_differences.empty());  // 2 cores for 1 s of 101: 0.02 on average
+  ASSERT_EQ(c.pairs.at(0).conditions_differences.size(), 1u);
+  EXPECT_NE(c.pairs.at(0).conditions_differences[0].find("other processes kept busy 2 cores"),
+            std::string::npos);
+  EXPECT_FALSE(measure(c.pairs.at(0), "wall_seconds").comparable);
+  EXPECT_EQ(c.regressions(), 0u);
+  EXPECT_NE(format_text(c).find("p / s: times under other conditions"), std::string::npos)
+      << format_text(c);
+}
+
 // 0.0397 <= 0.05, so a complete separation is a regression. With 7 tests (two targets more) it
 // would be 0.0556: underpowered.
 TEST(ComparePower, FiveAgainstFiveReachesSignificanceAtFiveTests) {

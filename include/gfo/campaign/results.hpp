@@ -8,7 +8,9 @@
 //   registry id, as gfo::solve sets it.
 // - evaluations_to_target has one entry per target of the trial's problem, in the campaign's
 //   order: the first evaluation at which best_f <= target, or nullopt (null) if never.
-// - "host", "rank" (per trial) and "machines" (per result set) are optional on read.
+// - "host", "rank", "block" (per trial), "machines" and "conditions" (per result set) are
+//   optional on read. A trial's block is the index of the conditions block (conditions.hpp)
+//   open when it started; like its times it differs between two runs of one campaign.
 // - save_results_atomically writes a temporary file beside the destination and renames it,
 //   so a reader never sees half a file and a crash leaves the previous file intact.
 #pragma once
@@ -23,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include <gfo/campaign/campaign_spec.hpp>
+#include <gfo/campaign/conditions.hpp>
 #include <gfo/solvers/solver.hpp>
 
 namespace gfo::campaign {
@@ -44,6 +47,7 @@ struct Trial {
   // host's name, and the MPI rank when the campaign ran under mpirun or srun.
   std::optional<std::string> host;
   std::optional<int> rank;
+  std::optional<std::size_t> block;  // the conditions block open when the trial started
 
   const std::string& problem() const { return run.problem; }
 };
@@ -55,6 +59,8 @@ struct ResultSet {
   std::vector<nlohmann::json> machines;
   CampaignSpec campaign;
   std::vector<Trial> trials;
+  // What the machine was doing while the trials ran; empty for result sets written without it.
+  Conditions conditions;
 };
 
 // One trial object of results.json / journal.jsonl, and back. trial_from_json throws

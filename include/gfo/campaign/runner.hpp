@@ -31,6 +31,9 @@
 //   writing the results, even when those were the last trials.
 // - With run_remote set (the MPI runner, mpi_runner.hpp), remote_slots more workers take trials
 //   from the same counter and hand each to run_remote; its trial is journaled like a local one.
+// - While trials run, a ConditionsMonitor (conditions.hpp) samples the machine and calibrates
+//   it; its blocks are appended to OUT/conditions.jsonl as they close (a damaged line is
+//   skipped with a warning) and results.json keeps them all, earlier calls' included.
 // - When every trial is done, OUT/results.json and OUT/summary.csv are written atomically,
 //   trials in the campaign's fixed order. The journal is kept (a rerun is then a no-op that
 //   rewrites the results).
@@ -71,6 +74,9 @@ struct RunnerOptions {
   // to run_remote(slot, trial index), which returns the trial as run elsewhere (or throws).
   std::size_t remote_slots = 0;
   std::function<Trial(std::size_t slot, std::size_t trial_index)> run_remote;
+  // Record the machine's conditions (conditions.hpp) in OUT/conditions.jsonl and results.json,
+  // and each trial's block; under MPI they describe rank 0's host.
+  bool measure_conditions = true;
 };
 
 struct CampaignRun {

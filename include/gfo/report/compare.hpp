@@ -16,6 +16,11 @@
 //   compiler_flags, build_type and libraries (a field missing on one side differs). When any
 //   differs, time measures are "not comparable": shown, but neither tested nor a regression,
 //   unless compare_times_across_machines is set. Quality measures are always compared.
+// - Conditions (campaign/conditions.hpp, report/conditions_verdict.hpp): both sets' recorded
+//   conditions are summarised side by side. When the sets as a whole, or a pair's own blocks
+//   (those its trials started in), were measured under different conditions, that pair's time
+//   measures are "not comparable" with the reason: shown, neither tested nor a regression,
+//   unless compare_times_across_conditions is set.
 // - Each comparable measure gets a two-sided Mann-Whitney U test of NEW against BASE; the
 //   p-values of every comparable measure, identical ones included, form one family of k
 //   tests, corrected by Holm (the family is fixed by the measures and machines, not by values).
@@ -26,9 +31,11 @@
 //   not clean.
 // - A regression is a quality measure (best_f, evaluations to a target) that is worse in NEW
 //   with corrected p <= alpha, a time measure whose ratio median(NEW) / median(BASE) exceeds
-//   time_ratio with corrected p <= alpha, or a pair whose NEW trials fail more: a trial that
-//   succeeded in BASE (not failed, a feasible point) failing or finding no feasible point with
-//   the same seed in NEW, or more such trials in NEW than in BASE, whatever the p-values.
+//   time_ratio with corrected p <= alpha and whose calibration-normalised ratio (each trial's
+//   time divided by its block's objective calibration) exceeds it too, or a pair whose NEW trials
+//   fail more: a trial that succeeded in BASE (not failed, a feasible point) failing or finding no
+//   feasible point with the same seed in NEW, or more such trials in NEW than in BASE, whatever the
+//   p-values.
 // - Trials are matched by (problem, solver label, seed); a matched trial is identical when
 //   best_f, best_x, evaluations and trace are equal bit for bit: all identical means the code
 //   change did not touch the solver's path, whatever the timing says.
@@ -38,6 +45,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -54,6 +62,8 @@ struct CompareOptions {
   double time_ratio = 1.1;       // median(NEW) / median(BASE) above which slower time regresses
   double tie_tolerance = 1e-12;  // relative; values this close tie in the rank tests
   bool compare_times_across_machines = false;  // test times even when the machines differ
+  // test times even when their conditions (load, calibration) differ or are unknown
+  bool compare_times_across_conditions = false;
 
   // Throws std::invalid_argument naming the bad field and value.
   void validate() const;
@@ -72,13 +82,17 @@ struct MeasureComparison {
   std::vector<double> base_values, new_values;  // per trial, +infinity for unsolved
   double base_median = 0.0, new_median = 0.0;
   double ratio = 0.0;  // new_median / base_median; NaN when undefined (0/0, inf/inf)
+  // Time measures: the ratio of the medians of time / the trial's block calibration; NaN
+  // without conditions.
+  double normalised_ratio = std::numeric_limits<double>::quiet_NaN();
   MannWhitneyResult test;
-  bool identical = false;     // no difference up to ties (see the contract): p = 1
-  bool comparable = true;     // false: a time measured on different machines, not tested
-  bool tested = false;        // in Holm's family: comparable
-  double minimum_p = 1.0;     // minimum_p_value(new trials, base trials)
-  bool underpowered = false;  // tested, not identical, and family size * minimum_p > alpha
-  double p_adjusted = 1.0;    // Holm over every tested measure of the comparison
+  bool identical = false;      // no difference up to ties (see the contract): p = 1
+  bool comparable = true;      // false: a time measured on other machines or conditions
+  std::string not_comparable;  // why not: "other machine" or "other conditions"
+  bool tested = false;         // in Holm's family: comparable
+  double minimum_p = 1.0;      // minimum_p_value(new trials, base trials)
+  bool underpowered = false;   // tested, not identical, and family size * minimum_p > alpha
+  double p_adjusted = 1.0;     // Holm over every tested measure of the comparison
   Change change = Change::same;
   bool significant = false;  // p_adjusted <= alpha
   bool regression = false;
@@ -98,6 +112,10 @@ struct PairComparison {
   std::vector<std::uint64_t> newly_failed_seeds;  // matched: succeeded in BASE, failed in NEW
   bool failure_regression = false;  // newly failed seeds, or more failures than in BASE
   std::vector<MeasureComparison> measures;
+  // The conditions of the blocks this pair's trials started in, and why its times are not
+  // comparable (empty: they are, or the whole sets' conditions already say not).
+  campaign::ConditionsSummary base_conditions, new_conditions;
+  std::vector<std::string> conditions_differences;
 
   bool regression() const;
   bool identical() const;  // every quality measure identical
@@ -111,6 +129,10 @@ struct Comparison {
   // "field: BASE value, NEW value" for each machine field that differs; empty: same machine.
   std::vector<std::string> machine_differences;
   bool times_compared = true;  // same machine, or compare_times_across_machines
+  // Both sets' conditions as a whole, and why their times are not comparable (empty: they are).
+  campaign::ConditionsSummary base_conditions, new_conditions;
+  std::vector<std::string> conditions_differences;
+  bool conditions_compared = true;  // same conditions, or compare_times_across_conditions
   std::vector<PairComparison> pairs;
   std::vector<std::string> notes;  // what was left out and why
 
