@@ -6,6 +6,7 @@ gfo_library(campaign
   conditions.cpp
   machine.cpp
   merge.cpp
+  paired_runner.cpp
   results.cpp
   runner.cpp
   statistics.cpp

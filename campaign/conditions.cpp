@@ -1,6 +1,7 @@
 #include <gfo/campaign/conditions.hpp>
 
 #include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -74,14 +75,23 @@ double arithmetic_workload() {
   return x;
 }
 
+double thread_cpu_seconds() {
+  timespec now{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// The CPU time of this thread, not the wall time: the monitor's thread shares the cores with the
+// campaign's own workers, and the time it waits for one is the campaign's doing, not the
+// machine's speed (the load figures say how busy the machine was).
 template <typename Work>
-double median_wall_seconds(Work work) {
+double median_cpu_seconds(Work work) {
   std::vector<double> times;
   volatile double sink = 0.0;  // the results are used, so the work is done
   for (int r = 0; r < kCalibrationRepeats; ++r) {
-    const auto begin = Clock::now();
+    const double begin = thread_cpu_seconds();
     sink = sink + work();
-    times.push_back(seconds_since(begin));
+    times.push_back(thread_cpu_seconds() - begin);
   }
   return median_of(times);
 }
@@ -129,18 +139,14 @@ Calibration calibrate() {
   static const Problem robot = make_problem("robot-apr20-case1");
   static const std::vector<double> design = robot_apr20_table2_design(1);
   Calibration calibration;
-  calibration.arithmetic_seconds = median_wall_seconds(arithmetic_workload);
-  calibration.objective_seconds = median_wall_seconds([] {
+  calibration.arithmetic_seconds = median_cpu_seconds(arithmetic_workload);
+  calibration.objective_seconds = median_cpu_seconds([] {
     double sum = 0.0;
     for (std::uint64_t i = 0; i < kObjectiveEvaluations; ++i)
       sum += robot.objective(design);
     return sum;
   });
   return calibration;
-}
-
-double ConditionsBlock::calibration_seconds() const {
-  return 0.5 * (calibration_start.objective_seconds + calibration_end.objective_seconds);
 }
 
 ConditionsSummary summarize(const Conditions& conditions, const std::vector<std::size_t>& indices) {
@@ -161,8 +167,7 @@ ConditionsSummary summarize(const Conditions& conditions, const std::vector<std:
     const double duration = std::max(0.0, block->end_seconds - block->start_seconds);
     summary.duration_seconds += duration;
     calibrations.push_back(block->calibration_seconds());
-    arithmetic.push_back(0.5 * (block->calibration_start.arithmetic_seconds +
-                                block->calibration_end.arithmetic_seconds));
+    arithmetic.push_back(block->calibration.arithmetic_seconds);
     load += duration * block->load_average;
     other += duration * block->other_cpu;
     steal += duration * block->steal;
@@ -187,7 +192,8 @@ nlohmann::json to_json(const ConditionsBlock& block) {
           {"other_cpu", number_or_null(block.other_cpu)},
           {"steal", number_or_null(block.steal)},
           {"calibration_start", to_json(block.calibration_start)},
-          {"calibration_end", to_json(block.calibration_end)}};
+          {"calibration_end", to_json(block.calibration_end)},
+          {"calibration", to_json(block.calibration)}};
 }
 
 ConditionsBlock conditions_block_from_json(const nlohmann::json& json) {
@@ -213,11 +219,13 @@ ConditionsBlock conditions_block_from_json(const nlohmann::json& json) {
   block.load_average = number_or_nan(json, "load_average");
   block.other_cpu = number_or_nan(json, "other_cpu");
   block.steal = number_or_nan(json, "steal");
-  if (!json.contains("calibration_start") || !json.contains("calibration_end"))
-    throw std::invalid_argument("conditions block " + std::to_string(block.index) +
-                                ": no calibration_start or calibration_end");
+  for (const char* key : {"calibration_start", "calibration_end", "calibration"})
+    if (!json.contains(key))
+      throw std::invalid_argument("conditions block " + std::to_string(block.index) + ": no " +
+                                  key);
   block.calibration_start = calibration_from_json(json.at("calibration_start"));
   block.calibration_end = calibration_from_json(json.at("calibration_end"));
+  block.calibration = calibration_from_json(json.at("calibration"));
   return block;
 }
 
@@ -305,6 +313,10 @@ void ConditionsMonitor::loop() {
     block.calibration_start = calibration;
     calibration = calibrate();
     block.calibration_end = calibration;
+    // Closed on time, the end is taken while trials run; closed at the stop, after them, so the
+    // start is the one taken while they ran (the first calibration, before them, for a run
+    // shorter than a block).
+    block.calibration = stopping ? block.calibration_start : block.calibration_end;
     // Trials starting from here on belong to the next block.
     current_.store(block.index + 1);
     try {

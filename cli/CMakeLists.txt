@@ -3,6 +3,7 @@
 gfo_library(cli
   campaign_commands.cpp
   command_line.cpp
+  compare_builds_command.cpp
   export_commands.cpp
   problem_commands.cpp
   report_commands.cpp

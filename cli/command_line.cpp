@@ -50,6 +50,7 @@ int run_command_line(int argc, char** argv) {
   cli::add_solver_commands(app, *list);
   cli::add_campaign_commands(app);
   cli::add_report_commands(app);
+  cli::add_compare_builds_commands(app);
   cli::add_export_commands(app);
   cli::add_studio_command(app);
   if (const auto unknown = unknown_command(app, argc, argv, 1, "gfobench")) {

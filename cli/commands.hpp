@@ -13,6 +13,8 @@ void add_solver_commands(CLI::App& app, CLI::App& list);
 void add_campaign_commands(CLI::App& app);
 // compare, report, history
 void add_report_commands(CLI::App& app);
+// compare-builds (and trial-worker, the command it runs each build as)
+void add_compare_builds_commands(CLI::App& app);
 // export
 void add_export_commands(CLI::App& app);
 // studio

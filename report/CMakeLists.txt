@@ -6,6 +6,8 @@ gfo_library(report
   history.cpp
   html_report.cpp
   mann_whitney.cpp
+  paired.cpp
+  compare_builds.cpp
   value_format.cpp
 )
 target_link_libraries(gfo_report PUBLIC gfo_campaign gfo_problems gfo_solvers gfo_common

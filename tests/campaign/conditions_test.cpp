@@ -18,7 +18,7 @@ namespace gfo::campaign {
 namespace {
 
 ConditionsBlock block(std::size_t index, double start, double end, double load, double other,
-                      double steal, double calibration_start, double calibration_end) {
+                      double steal, double calibration) {
   ConditionsBlock b;
   b.index = index;
   b.start_seconds = start;
@@ -26,18 +26,18 @@ ConditionsBlock block(std::size_t index, double start, double end, double load, 
   b.load_average = load;
   b.other_cpu = other;
   b.steal = steal;
-  b.calibration_start = {0.010, calibration_start};
-  b.calibration_end = {0.012, calibration_end};
+  b.calibration_start = {0.010, 0.5 * calibration};  // idle: not the block's speed
+  b.calibration_end = {0.012, 2.0 * calibration};
+  b.calibration = {0.011, calibration};
   return b;
 }
 
-// Three blocks of 1, 2 and 5 seconds. Calibrations (mean of start and end): 0.021, 0.022,
-// 0.030; median 0.022, spread 0.030 / 0.021. Loads weighted by duration:
+// Three blocks of 1, 2 and 5 seconds. Calibrations 0.021, 0.022, 0.030: median 0.022, spread
+// 0.030 / 0.021. Loads weighted by duration:
 // (1 * 1 + 2 * 2 + 5 * 4) / 8 = 25 / 8; other CPU (1 * 0 + 2 * 0.5 + 5 * 1) / 8 = 0.75.
 TEST(Conditions, SummaryWeightsByDuration) {
-  Conditions c{{block(0, 0, 1, 1.0, 0.0, 0.0, 0.020, 0.022),
-                block(1, 1, 3, 2.0, 0.5, 0.1, 0.022, 0.022),
-                block(2, 3, 8, 4.0, 1.0, 0.0, 0.030, 0.030)}};
+  Conditions c{{block(0, 0, 1, 1.0, 0.0, 0.0, 0.021), block(1, 1, 3, 2.0, 0.5, 0.1, 0.022),
+                block(2, 3, 8, 4.0, 1.0, 0.0, 0.030)}};
   const ConditionsSummary s = summarize(c);
   EXPECT_EQ(s.blocks, 3u);
   EXPECT_DOUBLE_EQ(s.duration_seconds, 8.0);
@@ -57,8 +57,7 @@ TEST(Conditions, SummaryWeightsByDuration) {
 }
 
 TEST(Conditions, JsonRoundTripAndRefusals) {
-  Conditions c{
-      {block(0, 0, 1, 1.0, 0.0, 0.0, 0.020, 0.022), block(3, 1, 3, NAN, NAN, NAN, 0.022, 0.022)}};
+  Conditions c{{block(0, 0, 1, 1.0, 0.0, 0.0, 0.021), block(3, 1, 3, NAN, NAN, NAN, 0.022)}};
   const nlohmann::json json = to_json(c);
   EXPECT_TRUE(json.at("blocks").at(1).at("other_cpu").is_null());
   const Conditions back = conditions_from_json(json);
@@ -70,7 +69,7 @@ TEST(Conditions, JsonRoundTripAndRefusals) {
   bad["blocks"][1]["index"] = 0;  // not after block 0
   EXPECT_THROW(conditions_from_json(bad), std::invalid_argument);
   bad = json;
-  bad["blocks"][0]["calibration_end"]["objective_seconds"] = -1;
+  bad["blocks"][0]["calibration"]["objective_seconds"] = -1;
   EXPECT_THROW(conditions_from_json(bad), std::invalid_argument);
   bad = json;
   bad["blocks"][0]["end_seconds"] = -5;

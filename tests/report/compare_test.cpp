@@ -11,8 +11,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
+#include <thread>
+
+#include <gfo/report/compare_builds.hpp>
 
 #include "tests/report/campaign_fixture.hpp"
 
@@ -375,8 +379,7 @@ TEST(CompareConditions, TimesUnderOtherConditionsAreNotRegressions) {
   const Comparison alike = compare_results(base, slow_set, {});
   EXPECT_TRUE(measure(alike.pairs.at(0), "wall_seconds").regression);  // the control
 
-  slow_set.conditions.blocks[0].calibration_start.objective_seconds = 0.1;
-  slow_set.conditions.blocks[0].calibration_end.objective_seconds = 0.1;
+  slow_set.conditions.blocks[0].calibration.objective_seconds = 0.1;
   const Comparison c = compare_results(base, slow_set, {});
   ASSERT_EQ(c.conditions_differences.size(), 1u);
   EXPECT_NE(c.conditions_differences[0].find("took 10 times as long in NEW"), std::string::npos)
@@ -482,6 +485,53 @@ TEST(CompareFailures, ATrialThatNowFailsIsARegression) {
   EXPECT_FALSE(compare_results(make(broken), make(broken), {}).pairs.at(0).failure_regression);
 }
 
+// compare-builds' verdict on made-up pairs: NEW's objective time is OLD's times 1.05 times a
+// noise factor exp(e_i) whose e_i are symmetric about 0 (+-0.01, +-0.02, ...), so the log ratios
+// are log 1.05 + e_i, symmetric about log 1.05: the Hodges-Lehmann estimate is exactly 1.05 and
+// its interval holds it. Wall time is unchanged (ratio 1 in every trial: no difference).
+TEST(CompareBuilds, AFivePercentObjectiveSlowdownIsFoundWithItsRatio) {
+  const auto old_results = make({spread(20, 1.0)});
+  auto new_results = old_results;
+  for (std::size_t i = 0; i < new_results.trials.size(); ++i) {
+    const double noise = 0.01 * static_cast<double>(i / 2 + 1) * (i % 2 == 0 ? 1.0 : -1.0);
+    new_results.trials[i].run.objective_seconds *= 1.05 * std::exp(noise);
+  }
+  const std::vector<bool> old_first(20, true);
+  const BuildsComparison c = compare_builds(old_results, new_results, old_first, {}, "old", "new");
+  EXPECT_EQ(c.identical_trials, 20u);
+  const PairedMeasure& objective = c.overall.at(2);
+  ASSERT_EQ(objective.measure, "objective_seconds");
+  EXPECT_NEAR(objective.ratio, 1.05, 1e-12);
+  EXPECT_LT(objective.lower, 1.05);
+  EXPECT_GT(objective.upper, 1.05);
+  EXPECT_TRUE(objective.regression);
+  EXPECT_EQ(c.overall.at(0).test.nonzero, 0u);  // wall: the same in every trial
+  EXPECT_FALSE(c.overall.at(0).regression);
+  EXPECT_EQ(exit_status(c), kCompareRegression);
+  EXPECT_NE(format_text(c).find("all trials: objective_seconds x1.05"), std::string::npos)
+      << format_text(c);
+  // Above the threshold it is a significant change, not a regression.
+  BuildsOptions lenient;
+  lenient.time_ratio = 1.1;
+  const BuildsComparison within =
+      compare_builds(old_results, new_results, old_first, lenient, "old", "new");
+  EXPECT_TRUE(within.overall.at(2).significant);
+  EXPECT_FALSE(within.overall.at(2).regression);
+  EXPECT_EQ(exit_status(within), kCompareNoRegression);
+}
+
+// Two trials cannot reach significance over four tests (4 * 2 / 2^2 > 0.05): inconclusive.
+TEST(CompareBuilds, TooFewTrialsAreInconclusive) {
+  const auto old_results = make({spread(2, 1.0)});
+  auto new_results = old_results;
+  for (auto& trial : new_results.trials)
+    trial.run.wall_seconds *= 1.5;
+  const BuildsComparison c =
+      compare_builds(old_results, new_results, {true, false}, {}, "old", "new");
+  EXPECT_TRUE(c.overall.at(0).underpowered);
+  EXPECT_EQ(exit_status(c), kCompareInconclusive);
+}
+
 #ifdef GFOBENCH_PATH
 // The exit status of `gfobench compare`: 0 clean, 1 regression, 2 bad input, 3 inconclusive.
 TEST(CompareCommand, ExitStatus) {
@@ -545,6 +595,45 @@ TEST(CompareCommand, ReportAndHistoryRun) {
             0);
   EXPECT_TRUE(std::filesystem::exists(dir / "history.png"));
   EXPECT_EQ(run("history " + (dir / "poor.json").string() + " --metric mean"), 2);
+  std::filesystem::remove_all(dir);
+}
+
+// compare-builds through the command line: one build against itself on a small campaign gives
+// identical quality and no regression; a missing program is bad input.
+TEST(CompareCommand, CompareBuildsOfOneProgram) {
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("gfo-builds-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream campaign(dir / "c.toml");
+    campaign << "name = \"c\"\nbudget = 2000\nrepetitions = 8\nproblems = [\"branin\"]\n"
+                "solvers = [\"mc\", \"cmaes\"]\n";
+  }
+  const auto run = [&](const std::string& arguments) {
+    const std::string command = std::string(GFOBENCH_PATH) + " compare-builds " + arguments +
+                                " > " + (dir / "out.json").string() + " 2> " +
+                                (dir / "err.txt").string();
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  const std::string program = GFOBENCH_PATH;
+  const int status = run(program + " " + program + " " + (dir / "c.toml").string() + " --out " +
+                         (dir / "out").string() + " --format json");
+  EXPECT_TRUE(status == 0 || status == 3) << status;  // the same build: never a regression
+  std::ifstream in(dir / "out.json");
+  const auto json = nlohmann::json::parse(in);
+  EXPECT_EQ(json.at("trials").get<std::size_t>(), 16u);
+  EXPECT_EQ(json.at("identical_trials").get<std::size_t>(), 16u);
+  // ABBA within each slot: half each way, give or take one a slot (2 slots on this machine,
+  // or more where it has more cores).
+  const auto old_first = json.at("old_first").get<std::size_t>();
+  EXPECT_GE(old_first, 8u - std::min<std::size_t>(8, std::thread::hardware_concurrency()));
+  EXPECT_LE(old_first, 8u + std::thread::hardware_concurrency());
+  EXPECT_EQ(json.at("regressions").get<std::size_t>(), 0u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "old" / "results.json"));
+  EXPECT_EQ(campaign::load_results(dir / "out" / "new").trials.size(), 16u);
+  EXPECT_EQ(run("/no/such/gfobench " + program), 2);
   std::filesystem::remove_all(dir);
 }
 #endif

@@ -9,10 +9,15 @@
 //   the CPU time that other processes took is the machine's busy time less ours. Every
 //   kBlockSeconds, and when the monitor stops, it closes a block with a calibration.
 // - A calibration times two fixed workloads, each kCalibrationRepeats times (the median is
-//   kept), in wall time: kArithmeticSteps steps of a dependent floating-point recurrence (the
-//   CPU alone), and kObjectiveEvaluations evaluations of robot-apr20-case1 at Table 2's design
-//   (the flagship objective: arithmetic, trigonometry and memory as trials use them). The first
-//   calibration runs when the monitor starts, before any trial, and is the start of block 0.
+//   kept), in the CPU time of the monitor's thread (its wall time would count the waits for a
+//   core that the campaign's own workers cause): kArithmeticSteps steps of a dependent
+//   floating-point recurrence (the CPU alone), and kObjectiveEvaluations evaluations of
+//   robot-apr20-case1 at Table 2's design (the flagship objective: arithmetic, trigonometry and
+//   memory as trials use them). The first calibration runs when the monitor starts, before any
+//   trial, and is the start of block 0; the last runs after the trials. Both see a quieter machine
+//   than the trials do (the other workers are idle: measured here, the robot workload ran 1.45
+//   times faster then), so a block's own `calibration` is one taken while trials ran, where there
+//   is one.
 // - Blocks are numbered on from those already in the output folder, so a resumed campaign's
 //   blocks follow its earlier ones; each trial records the block that was open when it started.
 // - Where /proc cannot be read (another OS), the load fields are NaN (null in JSON) and the
@@ -40,7 +45,7 @@ inline constexpr int kCalibrationRepeats = 3;
 inline constexpr std::uint64_t kArithmeticSteps = 6'000'000;
 inline constexpr std::uint64_t kObjectiveEvaluations = 8000;
 
-// Wall seconds of the two reference workloads (medians of kCalibrationRepeats).
+// CPU seconds of the two reference workloads (medians of kCalibrationRepeats).
 struct Calibration {
   double arithmetic_seconds = 0.0;
   double objective_seconds = 0.0;
@@ -60,10 +65,14 @@ struct ConditionsBlock {
   double steal = 0.0;             // cores stolen by the hypervisor, mean over the block
   Calibration calibration_start;  // at the block's start (the previous block's end)
   Calibration calibration_end;    // at its end
+  // The block's speed: the calibration taken while its trials ran. calibration_end for a
+  // block closed on time; for the last block, closed once the trials are done (the machine is
+  // quieter then), calibration_start.
+  Calibration calibration;
   bool operator==(const ConditionsBlock&) const = default;
 
-  // The mean of the start and end calibrations' objective workload: the block's speed.
-  double calibration_seconds() const;
+  // calibration's objective workload.
+  double calibration_seconds() const { return calibration.objective_seconds; }
 };
 
 // The conditions of a result set: its blocks in order, and a summary over them.
