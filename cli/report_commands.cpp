@@ -190,7 +190,10 @@ void add_report_commands(CLI::App& app) {
   history_command->add_option("--solver", history->solver, "only this solver label");
   history_command
       ->add_option("--metric", history->metric,
-                   "median_best_f, median_wall_seconds or success_rate:TARGET")
+                   "median_best_f, median_wall_seconds, success_rate:TARGET, "
+                   "seconds_per_evaluation, calibrated_per_evaluation (times in evaluations of "
+                   "the reference objective of each set's conditions) or instructions:WORKLOAD "
+                   "(from an instructions.json beside each results.json)")
       ->capture_default_str();
   history_command->add_option("--plot", history->plot, "PNG file of the plot")
       ->capture_default_str();

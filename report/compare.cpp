@@ -81,44 +81,12 @@ double median(std::vector<double> values) {
   return values.size() % 2 ? values[m] : 0.5 * (values[m - 1] + values[m]);
 }
 
-// Each trial's block calibration (ConditionsBlock::calibration_seconds), in the group's trial
-// order; empty when a trial has no block with a calibration.
-std::vector<double> block_calibrations(const campaign::GroupAnalysis& group,
-                                       const campaign::Conditions& conditions) {
-  std::map<std::size_t, double> of_block;
-  for (const auto& block : conditions.blocks)
-    of_block[block.index] = block.calibration_seconds();
-  std::vector<double> calibrations;
-  for (const auto* trial : group.trials) {
-    const auto found = trial->block ? of_block.find(*trial->block) : of_block.end();
-    if (found == of_block.end() || !(found->second > 0)) return {};
-    calibrations.push_back(found->second);
-  }
-  return calibrations;
-}
-
 // The blocks a group's trials started in, each once.
 std::vector<std::size_t> blocks_of(const campaign::GroupAnalysis& group) {
   std::set<std::size_t> blocks;
   for (const auto* trial : group.trials)
     if (trial->block) blocks.insert(*trial->block);
   return {blocks.begin(), blocks.end()};
-}
-
-// median(values / calibrations) of NEW over BASE's; NaN when either lacks calibrations.
-double normalised_ratio(const std::vector<double>& base_values,
-                        const std::vector<double>& base_calibrations,
-                        const std::vector<double>& new_values,
-                        const std::vector<double>& new_calibrations) {
-  if (base_calibrations.size() != base_values.size() || base_values.empty() ||
-      new_calibrations.size() != new_values.size() || new_values.empty())
-    return kNaN;
-  std::vector<double> b, n;
-  for (std::size_t i = 0; i < base_values.size(); ++i)
-    b.push_back(base_values[i] / base_calibrations[i]);
-  for (std::size_t i = 0; i < new_values.size(); ++i)
-    n.push_back(new_values[i] / new_calibrations[i]);
-  return ratio_of(median(n), median(b));
 }
 
 MeasureComparison measure(std::string name, MeasureKind kind, const campaign::Sample& base_sample,
@@ -495,8 +463,8 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
   c.times_compared = c.machine_differences.empty() || options.compare_times_across_machines;
   c.base_conditions = campaign::summarize(base.conditions);
   c.new_conditions = campaign::summarize(next.conditions);
-  c.conditions_differences =
-      conditions_differences(c.base_conditions, c.new_conditions, options.time_ratio, false);
+  c.conditions_differences = conditions_differences(
+      c.base_conditions, c.new_conditions, options.time_ratio, ConditionsScope::whole_sets);
   c.conditions_compared =
       c.conditions_differences.empty() || options.compare_times_across_conditions;
   // Timings of one set that ran on several machines do not compare.
@@ -562,7 +530,7 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
     pair.new_conditions = campaign::summarize(next.conditions, blocks_of(n));
     if (c.conditions_differences.empty())
       pair.conditions_differences = conditions_differences(
-          pair.base_conditions, pair.new_conditions, options.time_ratio, true);
+          pair.base_conditions, pair.new_conditions, options.time_ratio, ConditionsScope::pair);
     std::string times_not_comparable;
     if (!c.times_compared)
       times_not_comparable = "other machine";
@@ -591,12 +559,13 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
     add("cpu_seconds", MeasureKind::time, b.cpu_seconds, n.cpu_seconds);
     add("objective_seconds", MeasureKind::time, b.objective_seconds, n.objective_seconds);
     add("solver_seconds", MeasureKind::time, b.solver_seconds, n.solver_seconds);
-    const auto base_calibrations = block_calibrations(b, base.conditions);
-    const auto new_calibrations = block_calibrations(n, next.conditions);
+    // The machine's speed, NEW over BASE: the sets' median calibrations (one block's is too
+    // noisy to divide a trial by; conditions_verdict.hpp).
+    const double speed =
+        c.new_conditions.calibration_seconds / c.base_conditions.calibration_seconds;
     for (auto& m : pair.measures)
-      if (m.kind == MeasureKind::time)
-        m.normalised_ratio =
-            normalised_ratio(m.base_values, base_calibrations, m.new_values, new_calibrations);
+      if (m.kind == MeasureKind::time && std::isfinite(speed) && speed > 0)
+        m.normalised_ratio = m.ratio / speed;
     c.pairs.push_back(std::move(pair));
   }
   if (c.pairs.empty())

@@ -20,7 +20,7 @@ std::string cores(double value) {
 
 std::vector<std::string> conditions_differences(const campaign::ConditionsSummary& base,
                                                 const campaign::ConditionsSummary& next,
-                                                double time_ratio, bool steady) {
+                                                double time_ratio, ConditionsScope scope) {
   std::vector<std::string> reasons;
   if (base.blocks == 0) reasons.push_back("BASE has no recorded conditions");
   if (next.blocks == 0) reasons.push_back("NEW has no recorded conditions");
@@ -35,18 +35,9 @@ std::vector<std::string> conditions_differences(const campaign::ConditionsSummar
                         milliseconds(b) + "), beyond the time ratio " +
                         format_value(time_ratio, 3));
   };
-  calibration("objective", base.calibration_seconds, next.calibration_seconds);
-  calibration("arithmetic", base.arithmetic_seconds, next.arithmetic_seconds);
-
-  const auto check_steady = [&](const char* side, double spread) {
-    if (std::isfinite(spread) && spread > time_ratio)
-      reasons.push_back(std::string(side) + "'s objective calibration varied " +
-                        format_value(spread, 3) + "-fold within its run, beyond the time ratio " +
-                        format_value(time_ratio, 3) + ": the machine's speed changed");
-  };
-  if (steady) {
-    check_steady("BASE", base.calibration_spread);
-    check_steady("NEW", next.calibration_spread);
+  if (scope == ConditionsScope::whole_sets) {
+    calibration("objective", base.calibration_seconds, next.calibration_seconds);
+    calibration("arithmetic", base.arithmetic_seconds, next.arithmetic_seconds);
   }
 
   const auto load = [&](const char* what, double b, double n, double limit) {

@@ -6,11 +6,13 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include <gfo/campaign/analysis.hpp>
+#include <gfo/report/conditions_verdict.hpp>
 #include <gfo/report/gnuplot.hpp>
 #include <gfo/report/value_format.hpp>
 
@@ -19,6 +21,8 @@ namespace gfo::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// The time ratio of compare's default, for the conditions marks.
+constexpr double kHistoryTimeRatio = 1.1;
 
 std::string text_field(const nlohmann::json& machine, const char* key,
                        const std::string& fallback) {
@@ -27,9 +31,63 @@ std::string text_field(const nlohmann::json& machine, const char* key,
   return fallback;
 }
 
-double metric_value(const HistoryMetric& metric, const campaign::GroupAnalysis* group) {
+double median(std::vector<double> values) {
+  if (values.empty()) return kNaN;
+  std::sort(values.begin(), values.end());
+  const std::size_t m = values.size() / 2;
+  return values.size() % 2 ? values[m] : 0.5 * (values[m - 1] + values[m]);
+}
+
+// Median of wall / evaluations, divided by the per-evaluation time of the set's median
+// calibration when `calibrated` (NaN without conditions).
+double per_evaluation(const campaign::GroupAnalysis& group, const campaign::Conditions& conditions,
+                      bool calibrated) {
+  std::vector<double> values;
+  for (const auto* trial : group.trials)
+    if (trial->run.evaluations > 0)
+      values.push_back(trial->run.wall_seconds / static_cast<double>(trial->run.evaluations));
+  double value = median(values);
+  if (calibrated) {
+    const double calibration = campaign::summarize(conditions).calibration_seconds;
+    if (!(calibration > 0)) return kNaN;
+    value /= calibration / static_cast<double>(campaign::kObjectiveEvaluations);
+  }
+  return value;
+}
+
+bool is_time_metric(const HistoryMetric& metric) {
+  return metric.kind == HistoryMetric::Kind::median_wall_seconds ||
+         metric.kind == HistoryMetric::Kind::seconds_per_evaluation ||
+         metric.kind == HistoryMetric::Kind::calibrated_per_evaluation;
+}
+
+// The instructions per evaluation of `workload` in the instructions.json beside `source` (a
+// results.json or its folder); NaN when there is none or it lacks the workload.
+double instructions_of(const std::string& source, const std::string& workload) {
+  std::filesystem::path folder = source;
+  if (!std::filesystem::is_directory(folder)) folder = folder.parent_path();
+  const auto file = folder / "instructions.json";
+  if (!std::filesystem::exists(file)) return kNaN;
+  try {
+    const nlohmann::json json = nlohmann::json::parse(read_file(file));
+    for (const auto& entry : json.at("workloads"))
+      if (entry.at("name") == workload) return entry.at("per_evaluation").get<double>();
+  } catch (const std::exception&) {
+    // an unreadable file is a gap, as a missing one
+  }
+  return kNaN;
+}
+
+double metric_value(const HistoryMetric& metric, const campaign::GroupAnalysis* group,
+                    const campaign::Conditions& conditions) {
   if (!group) return kNaN;
   switch (metric.kind) {
+    case HistoryMetric::Kind::seconds_per_evaluation:
+      return per_evaluation(*group, conditions, false);
+    case HistoryMetric::Kind::calibrated_per_evaluation:
+      return per_evaluation(*group, conditions, true);
+    case HistoryMetric::Kind::instructions:
+      return kNaN;  // per set, not per group: build_history reads it
     case HistoryMetric::Kind::median_best_f:
       return group->best_f.quartiles.median;
     case HistoryMetric::Kind::median_wall_seconds:
@@ -56,6 +114,19 @@ HistoryMetric HistoryMetric::parse(const std::string& text) {
     metric.kind = Kind::median_wall_seconds;
     return metric;
   }
+  if (text == "seconds_per_evaluation") {
+    metric.kind = Kind::seconds_per_evaluation;
+    return metric;
+  }
+  if (text == "calibrated_per_evaluation") {
+    metric.kind = Kind::calibrated_per_evaluation;
+    return metric;
+  }
+  if (text.rfind("instructions:", 0) == 0 && text.size() > 13) {
+    metric.kind = Kind::instructions;
+    metric.workload = text.substr(13);
+    return metric;
+  }
   const std::string prefix = "success_rate:";
   if (text.rfind(prefix, 0) == 0) {
     const std::string number = text.substr(prefix.size());
@@ -69,9 +140,12 @@ HistoryMetric HistoryMetric::parse(const std::string& text) {
     }
   }
   throw std::invalid_argument("unknown metric '" + text +
-                              "'; expected median_best_f, median_wall_seconds or "
+                              "'; expected median_best_f, median_wall_seconds, "
                               "success_rate:TARGET (a target value of the campaign, e.g. "
-                              "success_rate:3.15)");
+                              "success_rate:3.15), seconds_per_evaluation, "
+                              "calibrated_per_evaluation or instructions:WORKLOAD (a workload "
+                              "of scripts/instruction-count.sh, e.g. "
+                              "instructions:objective/robot-apr20-case1)");
 }
 
 History build_history(const std::vector<NamedResultSet>& sets, const HistoryQuery& query) {
@@ -100,6 +174,8 @@ History build_history(const std::vector<NamedResultSet>& sets, const HistoryQuer
       if (std::find(history.series.begin(), history.series.end(), pair) == history.series.end())
         history.series.push_back(pair);
     }
+  if (query.metric.kind == HistoryMetric::Kind::instructions)
+    history.series = {{"instructions", query.metric.workload}};
   if (history.series.empty()) {
     std::string known;
     for (const auto& name : all_pairs)
@@ -110,6 +186,7 @@ History build_history(const std::vector<NamedResultSet>& sets, const HistoryQuer
                                 "; the result sets hold: " + (known.empty() ? "no trials" : known));
   }
 
+  const campaign::ResultSet* previous = nullptr;
   for (std::size_t i : order) {
     const auto& set = sets[i];
     HistoryEntry entry;
@@ -122,9 +199,19 @@ History build_history(const std::vector<NamedResultSet>& sets, const HistoryQuer
                   machine.at("gfobench_dirty").get<bool>();
     if (entry.date.empty())
       history.notes.push_back(set.source + " has no machine.date; it is placed first");
-    const campaign::Analysis analysis = campaign::analyze(set.results);
-    for (const auto& [problem, solver] : history.series)
-      entry.values.push_back(metric_value(query.metric, analysis.find(problem, solver)));
+    if (query.metric.kind == HistoryMetric::Kind::instructions) {
+      entry.values.push_back(instructions_of(set.source, query.metric.workload));
+    } else {
+      const campaign::Analysis analysis = campaign::analyze(set.results);
+      for (const auto& [problem, solver] : history.series)
+        entry.values.push_back(
+            metric_value(query.metric, analysis.find(problem, solver), set.results.conditions));
+    }
+    if (is_time_metric(query.metric) && previous != nullptr)
+      entry.conditions_differences = conditions_differences(
+          campaign::summarize(previous->conditions), campaign::summarize(set.results.conditions),
+          kHistoryTimeRatio, ConditionsScope::whole_sets);
+    previous = &set.results;
     history.entries.push_back(std::move(entry));
   }
   return history;
@@ -137,7 +224,8 @@ std::string format_text(const History& history) {
     header.push_back(problem + " / " + solver);
   rows.push_back(header);
   for (const auto& entry : history.entries) {
-    std::vector<std::string> row = {entry.date.empty() ? "-" : entry.date,
+    std::vector<std::string> row = {(entry.date.empty() ? "-" : entry.date) +
+                                        (entry.conditions_differences.empty() ? "" : " *"),
                                     short_commit(entry.commit) + (entry.dirty ? "+dirty" : ""),
                                     entry.source};
     for (double v : entry.values)
@@ -145,6 +233,13 @@ std::string format_text(const History& history) {
     rows.push_back(row);
   }
   std::string out = "metric: " + history.metric.name + "\n\n" + align_columns(rows);
+  for (const auto& entry : history.entries)
+    if (!entry.conditions_differences.empty()) {
+      out += "* " + entry.source + ": conditions not comparable with the set before (";
+      for (std::size_t i = 0; i < entry.conditions_differences.size(); ++i)
+        out += (i == 0 ? "" : "; ") + entry.conditions_differences[i];
+      out += "): its times are not evidence of a change\n";
+    }
   for (const auto& note : history.notes)
     out += "note: " + note + "\n";
   return out;

@@ -31,11 +31,11 @@
 //   not clean.
 // - A regression is a quality measure (best_f, evaluations to a target) that is worse in NEW
 //   with corrected p <= alpha, a time measure whose ratio median(NEW) / median(BASE) exceeds
-//   time_ratio with corrected p <= alpha and whose calibration-normalised ratio (each trial's
-//   time divided by its block's objective calibration) exceeds it too, or a pair whose NEW trials
-//   fail more: a trial that succeeded in BASE (not failed, a feasible point) failing or finding no
-//   feasible point with the same seed in NEW, or more such trials in NEW than in BASE, whatever the
-//   p-values.
+//   time_ratio with corrected p <= alpha and whose calibration-normalised ratio (the ratio
+//   divided by that of the sets' median objective calibrations) exceeds it too, or a pair whose NEW
+//   trials fail more: a trial that succeeded in BASE (not failed, a feasible point) failing or
+//   finding no feasible point with the same seed in NEW, or more such trials in NEW than in BASE,
+//   whatever the p-values.
 // - Trials are matched by (problem, solver label, seed); a matched trial is identical when
 //   best_f, best_x, evaluations and trace are equal bit for bit: all identical means the code
 //   change did not touch the solver's path, whatever the timing says.
@@ -82,8 +82,8 @@ struct MeasureComparison {
   std::vector<double> base_values, new_values;  // per trial, +infinity for unsolved
   double base_median = 0.0, new_median = 0.0;
   double ratio = 0.0;  // new_median / base_median; NaN when undefined (0/0, inf/inf)
-  // Time measures: the ratio of the medians of time / the trial's block calibration; NaN
-  // without conditions.
+  // Time measures: ratio over the ratio of the sets' median calibrations; NaN without
+  // conditions.
   double normalised_ratio = std::numeric_limits<double>::quiet_NaN();
   MannWhitneyResult test;
   bool identical = false;      // no difference up to ties (see the contract): p = 1

@@ -5,7 +5,17 @@
 // Contract:
 // - Metrics: median_best_f, median_wall_seconds, success_rate:TARGET (the share of trials whose
 //   best value reached TARGET, read from evaluations_to_target; undefined when the set has no
-//   such target for the problem).
+//   such target for the problem); for a series from one shared machine, seconds_per_evaluation
+//   (the median over trials of wall_seconds / evaluations), calibrated_per_evaluation (the same
+//   divided by the per-evaluation time of the set's median calibration, campaign/conditions.hpp:
+//   the time in evaluations of the reference objective, which a slower or busier machine
+//   changes far less; undefined without conditions), and instructions:WORKLOAD (the
+//   instructions per evaluation of that workload in an instructions.json, written by
+//   scripts/instruction-count.sh, beside the set's results.json; one series, whatever the
+//   filters; undefined without the file).
+// - Time metrics mark a set whose conditions are not comparable with those of the set before it
+//   (report/conditions_verdict.hpp, as compare judges whole sets): its values are not evidence
+//   of a change in the code, and the table says why.
 // - Result sets are ordered by (machine.date, machine.gfobench_commit), ISO 8601 dates sorting
 //   as text; a set without a date sorts first and gets a note. Equal keys keep the given order.
 // - Series are the (problem, solver label) pairs that pass the filters, in order of first
@@ -22,10 +32,18 @@
 namespace gfo::report {
 
 struct HistoryMetric {
-  enum class Kind { median_best_f, median_wall_seconds, success_rate };
+  enum class Kind {
+    median_best_f,
+    median_wall_seconds,
+    success_rate,
+    seconds_per_evaluation,
+    calibrated_per_evaluation,
+    instructions
+  };
   Kind kind = Kind::median_best_f;
-  double target = 0.0;  // success_rate only
-  std::string name;     // as given
+  double target = 0.0;   // success_rate only
+  std::string workload;  // instructions only
+  std::string name;      // as given
 
   // Throws std::invalid_argument naming the text and the metrics known.
   static HistoryMetric parse(const std::string& text);
@@ -43,6 +61,8 @@ struct HistoryEntry {
   std::string commit;          // machine.gfobench_commit, "unknown" when missing
   bool dirty = false;          // machine.gfobench_dirty
   std::vector<double> values;  // one per series
+  // Time metrics: why this set's conditions are not comparable with the set's before it.
+  std::vector<std::string> conditions_differences;
 };
 
 struct History {
