@@ -344,6 +344,11 @@ CampaignSpec parse_campaign(std::string_view toml_text, const std::string& sourc
     reader.fail(*seeds, "both 'seeds' and 'repetitions' are given; expected one of them");
   if (seeds != nullptr) {
     const auto& array = reader.nonempty_array(*seeds, "seeds", "a non-empty list of whole numbers");
+    // The same cap as repetitions = N: a list is as many repetitions as it has seeds.
+    if (array.size() > static_cast<std::size_t>(kMaxRepetitions))
+      reader.fail(*seeds, "'seeds' lists " + std::to_string(array.size()) +
+                              " seeds; expected at most " + std::to_string(kMaxRepetitions) +
+                              " (the cap of repetitions)");
     std::set<std::uint64_t> seen;
     for (const auto& element : array) {
       const auto value = static_cast<std::uint64_t>(reader.integer(element, "seeds", kSeedSetting));

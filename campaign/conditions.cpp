@@ -28,11 +28,12 @@ double seconds_since(Clock::time_point start) {
 
 // One reading of the machine.
 struct Sample {
-  double seconds = 0.0;  // since the monitor started
-  double load = kNaN;    // /proc/loadavg's 1-minute figure
-  double busy = kNaN;    // seconds all cores spent busy (user, nice, system, irq, softirq)
-  double steal = kNaN;   // seconds stolen from all cores by the hypervisor
-  double own_cpu = 0.0;  // this process's CPU seconds, every thread
+  double seconds = 0.0;    // since the monitor started
+  double load = kNaN;      // /proc/loadavg's 1-minute figure
+  double busy = kNaN;      // seconds all cores spent busy (user, nice, system, irq, softirq)
+  double steal = kNaN;     // seconds stolen from all cores by the hypervisor
+  double runnable = kNaN;  // /proc/stat's procs_running: threads running or ready to run
+  double own_cpu = 0.0;    // this process's CPU seconds, every thread
 };
 
 Sample read_sample(Clock::time_point start) {
@@ -50,6 +51,11 @@ Sample read_sample(Clock::time_point start) {
       sample.busy = static_cast<double>(user + nice + system + irq + softirq) / tick;
       sample.steal = static_cast<double>(steal) / tick;
     }
+    for (std::string line; std::getline(stat, line);)
+      if (line.rfind("procs_running ", 0) == 0) {
+        sample.runnable = std::stod(line.substr(14));
+        break;
+      }
   }
   rusage usage{};
   if (::getrusage(RUSAGE_SELF, &usage) == 0)
@@ -158,17 +164,18 @@ ConditionsSummary summarize(const Conditions& conditions, const std::vector<std:
   summary.blocks = chosen.size();
   if (chosen.empty()) {
     summary.calibration_seconds = summary.arithmetic_seconds = summary.calibration_spread = kNaN;
-    summary.load_average = summary.other_cpu = summary.steal = kNaN;
+    summary.load_average = summary.other_cpu = summary.steal = summary.runnable = kNaN;
     return summary;
   }
   std::vector<double> calibrations, arithmetic;
-  double load = 0.0, other = 0.0, steal = 0.0;
+  double load = 0.0, other = 0.0, steal = 0.0, runnable = 0.0;
   for (const auto* block : chosen) {
     const double duration = std::max(0.0, block->end_seconds - block->start_seconds);
     summary.duration_seconds += duration;
     calibrations.push_back(block->calibration_seconds());
     arithmetic.push_back(block->calibration.arithmetic_seconds);
     load += duration * block->load_average;
+    runnable += duration * block->runnable;
     other += duration * block->other_cpu;
     steal += duration * block->steal;
   }
@@ -180,6 +187,7 @@ ConditionsSummary summarize(const Conditions& conditions, const std::vector<std:
   summary.load_average = total > 0 ? load / total : chosen.front()->load_average;
   summary.other_cpu = total > 0 ? other / total : chosen.front()->other_cpu;
   summary.steal = total > 0 ? steal / total : chosen.front()->steal;
+  summary.runnable = total > 0 ? runnable / total : chosen.front()->runnable;
   return summary;
 }
 
@@ -191,6 +199,7 @@ nlohmann::json to_json(const ConditionsBlock& block) {
           {"load_average", number_or_null(block.load_average)},
           {"other_cpu", number_or_null(block.other_cpu)},
           {"steal", number_or_null(block.steal)},
+          {"runnable", number_or_null(block.runnable)},
           {"calibration_start", to_json(block.calibration_start)},
           {"calibration_end", to_json(block.calibration_end)},
           {"calibration", to_json(block.calibration)}};
@@ -219,6 +228,7 @@ ConditionsBlock conditions_block_from_json(const nlohmann::json& json) {
   block.load_average = number_or_nan(json, "load_average");
   block.other_cpu = number_or_nan(json, "other_cpu");
   block.steal = number_or_nan(json, "steal");
+  block.runnable = number_or_nan(json, "runnable");
   for (const char* key : {"calibration_start", "calibration_end", "calibration"})
     if (!json.contains(key))
       throw std::invalid_argument("conditions block " + std::to_string(block.index) + ": no " +
@@ -243,7 +253,8 @@ nlohmann::json to_json(const Conditions& conditions) {
             {"calibration_spread", number_or_null(s.calibration_spread)},
             {"load_average", number_or_null(s.load_average)},
             {"other_cpu", number_or_null(s.other_cpu)},
-            {"steal", number_or_null(s.steal)}}}};
+            {"steal", number_or_null(s.steal)},
+            {"runnable", number_or_null(s.runnable)}}}};
 }
 
 Conditions conditions_from_json(const nlohmann::json& json) {
@@ -281,7 +292,7 @@ void ConditionsMonitor::loop() {
   const auto start = Clock::now();
   Calibration calibration = first_calibration_;
   Sample first = read_sample(start);
-  double load_sum = first.load;
+  double load_sum = first.load, runnable_sum = first.runnable;
   std::size_t load_count = 1;
   bool stopping = false;
   while (!stopping) {
@@ -293,6 +304,7 @@ void ConditionsMonitor::loop() {
     }
     const Sample now = read_sample(start);
     load_sum += now.load;
+    runnable_sum += now.runnable;
     ++load_count;
     if (!stopping && now.seconds - first.seconds < kBlockSeconds) continue;
 
@@ -302,6 +314,7 @@ void ConditionsMonitor::loop() {
     block.start_seconds = first.seconds;
     block.end_seconds = now.seconds;
     block.load_average = load_sum / static_cast<double>(load_count);
+    block.runnable = runnable_sum / static_cast<double>(load_count);
     const double wall = now.seconds - first.seconds;
     if (wall > 0) {
       block.other_cpu =
@@ -327,6 +340,7 @@ void ConditionsMonitor::loop() {
     }
     first = read_sample(start);
     load_sum = first.load;
+    runnable_sum = first.runnable;
     load_count = 1;
   }
 }

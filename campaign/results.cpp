@@ -1,5 +1,6 @@
 #include <gfo/campaign/results.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -53,11 +54,31 @@ void check_campaign(const CampaignSpec& campaign) {
         throw std::invalid_argument("campaign: a target of " + problem + " is " +
                                     describe_number(target) + "; expected finite numbers");
   }
+  if (campaign.max_wall_seconds &&
+      !(*campaign.max_wall_seconds > 0.0 && std::isfinite(*campaign.max_wall_seconds)))
+    throw std::invalid_argument("campaign: max_wall_seconds is " +
+                                describe_number(*campaign.max_wall_seconds) +
+                                "; expected a positive number of seconds, or null");
 }
 
 // The consistency of one trial with itself and its campaign (see load_results's contract).
 void check_trial(const Trial& trial, const CampaignSpec& campaign) {
   const RunResult& run = trial.run;
+  // A trial of this campaign: its problem, solver label and repetition are the campaign's.
+  if (std::find(campaign.problems.begin(), campaign.problems.end(), trial.problem()) ==
+      campaign.problems.end())
+    throw std::invalid_argument("problem " + trial.problem() +
+                                " is not one of the campaign's problems; expected a trial of it");
+  if (std::none_of(campaign.solvers.begin(), campaign.solvers.end(),
+                   [&](const SolverEntry& entry) { return entry.label == trial.label; }))
+    throw std::invalid_argument("solver '" + trial.label +
+                                "' is not a label of the campaign's solvers; expected a trial "
+                                "of it");
+  if (std::find(campaign.repetitions.begin(), campaign.repetitions.end(), trial.repetition) ==
+      campaign.repetitions.end())
+    throw std::invalid_argument("repetition " + std::to_string(trial.repetition) +
+                                " is not one of the campaign's repetitions; expected a trial of "
+                                "it");
   if (run.evaluations > run.budget)
     throw std::invalid_argument("evaluations is " + std::to_string(run.evaluations) +
                                 ", above the trial's budget " + std::to_string(run.budget) +
@@ -111,6 +132,10 @@ void check_trial(const Trial& trial, const CampaignSpec& campaign) {
 }
 
 }  // namespace
+
+void check_trial_consistency(const Trial& trial, const CampaignSpec& campaign) {
+  check_trial(trial, campaign);
+}
 
 nlohmann::json to_json(const Trial& trial) {
   nlohmann::json json = gfo::to_json(trial.run);
@@ -204,7 +229,9 @@ ResultSet result_set_from_json(const nlohmann::json& json, const std::string& so
   }
   if (!json.contains("trials") || !json.at("trials").is_array()) throw fail("no \"trials\" list");
   const auto& trials = json.at("trials");
-  using Key = std::tuple<std::string, std::string, std::uint64_t, std::uint64_t>;
+  // A repetition is one trial, whatever its seed: two seeds for one repetition are two runs of
+  // it, one of which merge or compare would drop.
+  using Key = std::tuple<std::string, std::string, std::uint64_t>;
   std::map<Key, std::size_t> seen;  // trial key -> index of its first trial
   for (std::size_t i = 0; i < trials.size(); ++i) {
     try {
@@ -219,10 +246,11 @@ ResultSet result_set_from_json(const nlohmann::json& json, const std::string& so
       throw fail(trial_name(i, trial) + ": " + error.what());
     }
     const auto [first, added] =
-        seen.emplace(Key{trial.problem(), trial.label, trial.run.seed, trial.repetition}, i);
+        seen.emplace(Key{trial.problem(), trial.label, trial.repetition}, i);
     if (!added)
       throw fail(trial_name(i, trial) + ": a duplicate of trial " + std::to_string(first->second) +
-                 "; expected one trial per (problem, solver, seed, repetition)");
+                 " (the same problem, solver and repetition); expected one trial per (problem, "
+                 "solver, repetition)");
   }
   return results;
 }

@@ -150,9 +150,11 @@ struct JournalContents {
 };
 
 // Reads an existing journal, checking its header against `header`. A damaged trial line (not
-// JSON, not a trial, or a partial last line) is skipped with a warning, so that its trial runs
-// again; a partial last line is cut off so that appends start on a fresh line.
+// JSON, not a trial, a trial that breaks results.json's rules, or a partial last line) is skipped
+// with a warning, so that its trial runs again; a partial last line is cut off so that appends
+// start on a fresh line.
 JournalContents read_journal(const std::filesystem::path& path, const nlohmann::json& header,
+                             const CampaignSpec& spec,
                              const std::function<void(const std::string&)>& warn) {
   JournalContents contents;
   if (!std::filesystem::exists(path)) return contents;
@@ -208,7 +210,11 @@ JournalContents read_journal(const std::filesystem::path& path, const nlohmann::
       continue;
     }
     try {
-      contents.trials.push_back(trial_from_json(json));
+      // The rules of results.json too: a line with a budget above the campaign's, more
+      // evaluations than its budget or a rising trace is damaged, and its trial runs again.
+      Trial trial = trial_from_json(json);
+      check_trial_consistency(trial, spec);
+      contents.trials.push_back(std::move(trial));
     } catch (const std::exception& error) {
       warn(path.string() + ":" + std::to_string(line_number) + ": a damaged line (" + error.what() +
            "); it is skipped and its trial runs again");
@@ -374,7 +380,7 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
     outcome.warnings.push_back(warning);
     if (options.warning) options.warning(warning);
   };
-  JournalContents journal = read_journal(outcome.journal, header, warn);
+  JournalContents journal = read_journal(outcome.journal, header, spec, warn);
 
   std::unordered_map<std::string, std::size_t> index_of;
   for (std::size_t i = 0; i < outcome.total; ++i) {

@@ -396,9 +396,11 @@ void add_campaign_commands(CLI::App& app) {
                       "campaign file (TOML); without it, the built-in default campaign");
   command->add_option("--jobs,-j", arguments->jobs,
                       "trials run at once (default: the number of cores)");
-  command->add_option("--out,-o", arguments->out_dir,
-                      "output folder (default: out/<campaign name>); rerun with the same folder "
-                      "to resume");
+  command
+      ->add_option("--out,-o", arguments->out_dir,
+                   "output folder (default: out/<campaign name>); rerun with the same folder "
+                   "to resume")
+      ->check(kNotEmpty);
   command->add_flag("--print-default", arguments->print_default,
                     "print the built-in default campaign as a campaign file and exit");
   command->callback([arguments] {
@@ -418,6 +420,7 @@ void add_campaign_commands(CLI::App& app) {
       ->required()
       ->expected(2, -1);
   merge_command->add_option("--out,-o", merge->out_dir, "folder of the merged results.json")
+      ->check(kNotEmpty)
       ->required();
   merge_command->callback([merge] { run_merge(*merge); });
 }

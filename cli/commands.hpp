@@ -20,6 +20,14 @@ void add_export_commands(CLI::App& app);
 // studio
 void add_studio_command(CLI::App& app);
 
+// A path or address option given as '' (a shell variable left empty): refused, rather than
+// read as its default or as the current folder.
+inline const CLI::Validator kNotEmpty(
+    [](const std::string& value) {
+      return value.empty() ? std::string("an empty value; expected a path or name") : std::string();
+    },
+    "NOT EMPTY");
+
 // Thrown by commands for input the user must correct; main prints it and exits with 2.
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;

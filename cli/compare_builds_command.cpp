@@ -117,7 +117,8 @@ void add_compare_builds_commands(CLI::App& app) {
   command
       ->add_option("--out,-o", arguments->out_dir,
                    "folder for old/results.json, new/results.json and comparison.json")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kNotEmpty);
   command->add_option("--format", arguments->format, "output: text (terminal), md, json")
       ->check(CLI::IsMember({"text", "md", "json"}))
       ->capture_default_str();

@@ -48,7 +48,9 @@ void add_export_commands(CLI::App& app) {
   command->add_option("--format", arguments->format, "iohprofiler or coco")
       ->required()
       ->check(CLI::IsMember({"iohprofiler", "coco"}));
-  command->add_option("--out", arguments->out, "output folder (created when missing)")->required();
+  command->add_option("--out", arguments->out, "output folder (created when missing)")
+      ->required()
+      ->check(kNotEmpty);
   command->callback([arguments] { run_export(*arguments); });
 }
 

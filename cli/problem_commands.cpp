@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -60,7 +61,12 @@ void describe(const std::string& id) {
   }
 }
 
-void evaluate(const std::string& id, const std::vector<std::string>& coordinates) {
+void evaluate(const std::string& id, std::vector<std::string> coordinates) {
+  // `eval ID -- -1 2` (so that -1 is not read as an option) hands the separator on with the
+  // coordinates; it is not one of them.
+  if (const auto separator = std::find(coordinates.begin(), coordinates.end(), "--");
+      separator != coordinates.end())
+    coordinates.erase(separator);
   const Problem problem = make_problem(id);
   if (coordinates.size() != problem.dimension())
     throw UsageError("problem '" + problem.id + "' has dimension " +

@@ -56,7 +56,7 @@ void run_compare(const CompareArguments& arguments) {
     std::cout << (status == report::kCompareRegression
                       ? std::to_string(comparison.regressions()) + " regression(s)"
                   : status == report::kCompareInconclusive
-                      ? std::string("inconclusive: too few trials to tell")
+                      ? std::string("inconclusive: too few trials, or pairs missing, to tell")
                       : std::string("no regression"))
               << "; see " << arguments.out << '\n';
   }
@@ -165,7 +165,8 @@ void add_report_commands(CLI::App& app) {
                     compare->options.compare_times_across_conditions,
                     "test times even when BASE and NEW ran under different conditions (load, "
                     "calibration) or one has none recorded");
-  command->add_option("--out", compare->out, "write the output to this file instead");
+  command->add_option("--out", compare->out, "write the output to this file instead")
+      ->check(kNotEmpty);
   command->callback([compare] { run_compare(*compare); });
 
   auto report_arguments = std::make_shared<ReportArguments>();
@@ -175,9 +176,10 @@ void add_report_commands(CLI::App& app) {
       "rates, win rates, robot force fields, 2-D landscapes (needs gnuplot)");
   report_command->add_option("RESULTS", report_arguments->results, "result file or folder")
       ->required();
-  report_command->add_option(
-      "--out", report_arguments->out,
-      "folder of index.html and its images (default: RESULTS_FOLDER/report)");
+  report_command
+      ->add_option("--out", report_arguments->out,
+                   "folder of index.html and its images (default: RESULTS_FOLDER/report)")
+      ->check(kNotEmpty);
   report_command->add_option("--gnuplot", report_arguments->gnuplot, "gnuplot program")
       ->capture_default_str();
   report_command->callback([report_arguments] { run_report(*report_arguments); });

@@ -151,7 +151,8 @@ void add_solver_commands(CLI::App& app, CLI::App& list) {
                             "stop once best value <= target (a finite number)");
   solve_command->add_option("--max-seconds", arguments->max_wall_seconds,
                             "wall time limit in seconds (a finite number > 0)");
-  solve_command->add_option("--json", arguments->json_path, "write the run as JSON to this file");
+  solve_command->add_option("--json", arguments->json_path, "write the run as JSON to this file")
+      ->check(kNotEmpty);
   solve_command->add_option("--set", arguments->settings, "solver option name=value (repeatable)");
   solve_command->callback([arguments] { run_solve(*arguments); });
 }

@@ -33,6 +33,8 @@ void run_studio(const StudioArguments& arguments) {
   } catch (const std::runtime_error& error) {
     throw UsageError(error.what());
   }
+  if (const auto warning = gfo::studio::exposure_warning(options.host))
+    std::cerr << *warning << std::endl;
   server->start();
   std::cout << "gfobench studio: open " << server->url() << " (Ctrl-C stops it)" << std::endl;
   int received = 0;
@@ -55,7 +57,8 @@ void add_studio_command(CLI::App& app) {
   command
       ->add_option("--host", arguments->options.host,
                    "address to listen on (127.0.0.1: this machine only)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kNotEmpty);
   command->add_option("--web-root", arguments->web_root,
                       "folder of the page's files (default: share/gfobench/studio beside the "
                       "program)");

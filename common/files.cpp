@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -97,8 +98,18 @@ void write_file_atomically(const std::filesystem::path& file, std::string_view c
 }
 
 std::string read_file(const std::filesystem::path& file) {
-  Descriptor in(::open(file.c_str(), O_RDONLY | O_CLOEXEC));
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer, forever. It does
+  // nothing to a regular file's reads.
+  Descriptor in(::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
   if (in.get() < 0) fail(file, "read", errno);
+  struct stat status {};
+  if (::fstat(in.get(), &status) != 0) fail(file, "read", errno);
+  if (!S_ISREG(status.st_mode))
+    fail(file, "read",
+         std::string(S_ISDIR(status.st_mode)    ? "it is a folder"
+                     : S_ISFIFO(status.st_mode) ? "it is a FIFO"
+                                                : "it is a device or socket") +
+             "; expected a regular file");
   std::string text;
   char buffer[1 << 16];
   for (;;) {  // to the end, not to the size stat gives: /proc files report 0
@@ -107,6 +118,10 @@ std::string read_file(const std::filesystem::path& file) {
     if (n < 0) fail(file, "read", errno);
     if (n == 0) return text;
     text.append(buffer, static_cast<std::size_t>(n));
+    if (text.size() > kMaxReadBytes)
+      fail(file, "read",
+           "it is larger than " + std::to_string(kMaxReadBytes >> 30) +
+               " GiB, the most gfobench reads of one file");
   }
 }
 

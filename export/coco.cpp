@@ -109,10 +109,21 @@ RunFiles run_files(const campaign::Trial& trial, double f_opt, std::size_t dimen
   return files;
 }
 
+// A label as the value of the .info header's algId = '...': cocopp reads the header as
+// key = value pairs split at commas and quotes, so a quote, comma or '=' in a label would end the
+// value and start a field of its own ("x', funcId = 99" would set funcId). They become '_'.
+std::string info_value(const std::string& label) {
+  std::string value = label;
+  for (char& c : value)
+    if (c == '\'' || c == ',' || c == '=' || c == '%' || c == '\\') c = '_';
+  return value;
+}
+
 }  // namespace
 
 ExportOutput export_coco(const campaign::ResultSet& results, const std::filesystem::path& out_dir) {
   ExportOutput output;
+  check_folder_names(results);
   detail::Grouped grouped = detail::group_trials(results, true);
   output.notes = std::move(grouped.notes);
   if (grouped.scenarios.empty())
@@ -129,8 +140,8 @@ ExportOutput export_coco(const campaign::ResultSet& results, const std::filesyst
     std::string& info = info_files[{label_index, function}];
     if (!info.empty()) info += "\n";
     info += "suite = 'bbob', funcId = " + f + ", DIM = " + std::to_string(dimension) +
-            ", Precision = " + printf_text("%.3e", kPrecision) + ", algId = '" + scenario.label +
-            "', coco_version = '" + kCocoVersion +
+            ", Precision = " + printf_text("%.3e", kPrecision) + ", algId = '" +
+            info_value(scenario.label) + "', coco_version = '" + kCocoVersion +
             "', logger = 'bbob', data_format = 'bbob-new2'\n%\n" + stem + ".dat";
     std::string dat, tdat, headers;
     for (const auto& [trial, problem] : scenario.runs) {

@@ -1,5 +1,6 @@
 #include <cstdarg>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 #include <gfo/campaign/analysis.hpp>
@@ -19,6 +20,18 @@ std::string folder_name(const std::string& label) {
   }
   if (name.empty() || name == "." || name == "..") name = "_" + name;
   return name;
+}
+
+void check_folder_names(const campaign::ResultSet& results) {
+  std::map<std::string, std::string> label_of;  // folder -> the first label written there
+  for (const auto& entry : results.campaign.solvers) {
+    const auto [known, added] = label_of.emplace(folder_name(entry.label), entry.label);
+    if (!added && known->second != entry.label)
+      throw std::invalid_argument("solver labels '" + known->second + "' and '" + entry.label +
+                                  "' both export to folder '" + known->first +
+                                  "'; expected labels that differ in letters, digits, '.', '_' "
+                                  "or '-' (rename one in the campaign file)");
+  }
 }
 
 const std::string& ioh_bbob_name(int function) {

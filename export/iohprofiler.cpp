@@ -58,6 +58,7 @@ std::string run_lines(const campaign::Trial& trial, const ProblemInfo& info) {
 ExportOutput export_iohprofiler(const campaign::ResultSet& results,
                                 const std::filesystem::path& out_dir) {
   ExportOutput output;
+  check_folder_names(results);
   detail::Grouped grouped = detail::group_trials(results, false);
   output.notes = std::move(grouped.notes);
   if (grouped.scenarios.empty())

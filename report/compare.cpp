@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -200,7 +201,8 @@ nlohmann::json summary_json(const campaign::ConditionsSummary& s) {
           {"calibration_spread", number_or_null(s.calibration_spread)},
           {"load_average", number_or_null(s.load_average)},
           {"other_cpu", number_or_null(s.other_cpu)},
-          {"steal", number_or_null(s.steal)}};
+          {"steal", number_or_null(s.steal)},
+          {"runnable", number_or_null(s.runnable)}};
 }
 
 std::vector<std::vector<std::string>> measure_rows(const Comparison& c) {
@@ -256,7 +258,8 @@ std::vector<std::vector<std::string>> conditions_rows(const Comparison& c) {
       {"calibration spread", plain(b.calibration_spread), plain(n.calibration_spread)},
       {"load average", plain(b.load_average), plain(n.load_average)},
       {"other processes (cores)", plain(b.other_cpu), plain(n.other_cpu)},
-      {"steal (cores)", plain(b.steal), plain(n.steal)}};
+      {"steal (cores)", plain(b.steal), plain(n.steal)},
+      {"runnable threads", plain(b.runnable), plain(n.runnable)}};
 }
 
 // The verdict on conditions: a line, then the reasons.
@@ -347,6 +350,15 @@ std::vector<std::string> power_lines(const Comparison& c) {
 std::string verdict_line(const Comparison& c) {
   const std::size_t count = c.regressions();
   if (count > 0) return std::to_string(count) + (count == 1 ? " regression" : " regressions");
+  if (!c.missing_pairs.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < c.missing_pairs.size() && i < 5; ++i)
+      list += (i == 0 ? "" : ", ") + c.missing_pairs[i];
+    if (c.missing_pairs.size() > 5) list += ", ...";
+    return "inconclusive: no regression found, but NEW has no trials of " +
+           std::to_string(c.missing_pairs.size()) + " (problem, solver) pair" +
+           (c.missing_pairs.size() == 1 ? "" : "s") + " of BASE: " + list;
+  }
   if (c.inconclusive()) return "inconclusive: no regression found, but too few trials to tell";
   return "no regression";
 }
@@ -436,7 +448,7 @@ std::size_t Comparison::underpowered() const {
 }
 
 bool Comparison::inconclusive() const {
-  return regressions() == 0 && underpowered() > 0;
+  return regressions() == 0 && (underpowered() > 0 || !missing_pairs.empty());
 }
 
 int exit_status(const Comparison& comparison) {
@@ -478,8 +490,7 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
   const auto base_groups = by_key(base_analysis);
   const auto new_groups = by_key(new_analysis);
   for (const auto& [key, group] : base_groups)
-    if (!new_groups.count(key))
-      c.notes.push_back(key.first + " / " + key.second + ": only in BASE, not compared");
+    if (!new_groups.count(key)) c.missing_pairs.push_back(key.first + " / " + key.second);
   for (const auto& [key, group] : new_groups)
     if (!base_groups.count(key))
       c.notes.push_back(key.first + " / " + key.second + ": only in NEW, not compared");
@@ -750,6 +761,7 @@ nlohmann::json to_json(const Comparison& c) {
           {"regressions", c.regressions()},
           {"underpowered_tests", c.underpowered()},
           {"inconclusive", c.inconclusive()},
+          {"missing_pairs", c.missing_pairs},
           {"status", status == kCompareRegression     ? "regression"
                      : status == kCompareInconclusive ? "inconclusive"
                                                       : "no regression"},

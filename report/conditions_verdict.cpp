@@ -47,6 +47,12 @@ std::vector<std::string> conditions_differences(const campaign::ConditionsSummar
   };
   load("other processes kept busy", base.other_cpu, next.other_cpu, kOtherCpuDifference);
   load("the hypervisor stole", base.steal, next.steal, kStealDifference);
+  if (std::isfinite(base.runnable) && std::isfinite(next.runnable) &&
+      std::fabs(next.runnable - base.runnable) > kRunnableDifference)
+    reasons.push_back("threads running or ready to run averaged " + format_value(next.runnable, 3) +
+                      " in NEW and " + format_value(base.runnable, 3) +
+                      " in BASE, apart by more than " + format_value(kRunnableDifference, 3) +
+                      ": the trials took turns on the cores with more or fewer others");
   return reasons;
 }
 

@@ -41,7 +41,10 @@ struct Refusal : std::runtime_error {
 }
 
 Reply json_reply(const json& value, int status = 200) {
-  return {status, value.dump(), "application/json", {}};
+  // Bytes that are not UTF-8 (a request's "%ff" quoted back in a message) are replaced, not
+  // thrown over as nlohmann's type_error 316.
+  return {
+      status, value.dump(-1, ' ', false, json::error_handler_t::replace), "application/json", {}};
 }
 
 // ---- Reading request bodies: every field checked, unknown fields refused.

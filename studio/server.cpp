@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -73,8 +74,28 @@ struct StudioServer::Impl {
   std::string url;
   std::thread thread;
 
-  std::multimap<std::string, std::string> query_of(const httplib::Request& request) {
-    return {request.params.begin(), request.params.end()};
+  // The query of the request's target, each item split at its first '=' and URL-decoded.
+  // httplib's own params split "problem=bbob-f1-2:instance=3" at every '=' and keep the last
+  // piece, and a problem id may hold '=' (its parameters).
+  static std::multimap<std::string, std::string> query_of(const httplib::Request& request) {
+    std::multimap<std::string, std::string> query;
+    const auto mark = request.target.find('?');
+    if (mark == std::string::npos) return query;
+    std::string_view rest(request.target);
+    rest.remove_prefix(mark + 1);
+    while (!rest.empty()) {
+      const auto amp = rest.find('&');
+      const std::string_view item = rest.substr(0, amp);
+      rest = amp == std::string_view::npos ? std::string_view() : rest.substr(amp + 1);
+      if (item.empty()) continue;
+      const auto equals = item.find('=');
+      const std::string key(item.substr(0, equals));
+      const std::string value(equals == std::string_view::npos ? std::string_view()
+                                                               : item.substr(equals + 1));
+      query.emplace(httplib::detail::decode_url(key, true),
+                    httplib::detail::decode_url(value, true));
+    }
+    return query;
   }
 
   void serve_file(const httplib::Request& request, httplib::Response& response) {
@@ -161,6 +182,14 @@ struct StudioServer::Impl {
     return error_reply(400, message).body;
   }
 };
+
+std::optional<std::string> exposure_warning(const std::string& host) {
+  if (host == "localhost" || host == "::1" || host == "[::1]" || host.rfind("127.", 0) == 0)
+    return std::nullopt;
+  return "gfobench studio: listening on " + host +
+         ", an address other machines may reach: anyone who can connect to this port can run "
+         "jobs here; use --host 127.0.0.1 (the default) to keep it to this machine";
+}
 
 StudioServer::StudioServer(const StudioOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 

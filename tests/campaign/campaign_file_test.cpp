@@ -146,6 +146,13 @@ TEST(CampaignFile, RefusesCampaignsAboveTheCaps) {
     many += "\"sphere-" + std::to_string(d) + "\", ";
   many += "]\nsolvers = [\"mc\"]\n";
   EXPECT_REFUSED(many, 1, "= 11000000 trials; expected at most 10000000");
+  // A list of seeds is as many repetitions: 1000001 of them pass the cap no more than
+  // repetitions = 1000001.
+  std::string seeds = "budget = 10\nseeds = [";
+  for (int s = 1; s <= 1000001; ++s)
+    seeds += std::to_string(s) + (s < 1000001 ? "," : "");
+  seeds += "]\nproblems = [\"sphere-2\"]\nsolvers = [\"mc\"]\n";
+  EXPECT_REFUSED(seeds, 2, "'seeds' lists 1000001 seeds; expected at most 1000000");
 }
 
 TEST(CampaignFile, MissingFileIsNamed) {

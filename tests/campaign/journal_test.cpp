@@ -3,8 +3,10 @@
 // uninterrupted run, result files are never torn by a signal, and campaigns that cannot run
 // are refused before any trial.
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +14,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #include <gfo/campaign/campaign_file.hpp>
@@ -208,6 +211,62 @@ TEST(Journal, ALineNestedTooDeepIsADamagedLine) {
             std::string::npos)
       << resumed.warnings[0];
   EXPECT_EQ(untimed(resumed.results.trials), untimed(whole.results.trials));
+}
+
+// Lines that read as trials but break results.json's rules (a budget above the campaign's,
+// more evaluations than the budget, a rising trace) are damaged too: skipped and rerun, so the
+// results written at the end load.
+TEST(Journal, LinesThatBreakTheResultsRulesAreRunAgain) {
+  TemporaryDirectory reference("rules-reference"), damaged("rules");
+  const CampaignSpec spec = parse_campaign(kCampaign, "journal.toml");
+  const CampaignRun whole = run(spec, reference.path);
+  ASSERT_TRUE(whole.complete);
+  auto lines = lines_of(reference.path / "journal.jsonl");
+  ASSERT_EQ(lines.size(), 13u);
+  auto edit = [&](std::size_t line, const std::function<void(nlohmann::json&)>& change) {
+    nlohmann::json json = nlohmann::json::parse(lines[line]);
+    change(json);
+    lines[line] = json.dump();
+  };
+  edit(1, [](nlohmann::json& j) { j["budget"] = 1000000000; });
+  edit(2, [](nlohmann::json& j) { j["evaluations"] = j["budget"].get<std::uint64_t>() + 1; });
+  edit(3, [](nlohmann::json& j) {
+    j["trace"] =
+        nlohmann::json::array({nlohmann::json::array({1, 1.0}), nlohmann::json::array({2, 5.0})});
+  });
+  {
+    std::ofstream out(damaged.path / "journal.jsonl", std::ios::binary);
+    for (const auto& line : lines)
+      out << line << '\n';
+  }
+  RunnerOptions options;
+  options.out_dir = damaged.path;
+  const CampaignRun resumed = run_campaign(spec, options);
+  ASSERT_TRUE(resumed.complete);
+  EXPECT_EQ(resumed.ran, 3u);
+  ASSERT_EQ(resumed.warnings.size(), 3u);
+  EXPECT_NE(resumed.warnings[0].find("journal.jsonl:2: a damaged line (budget is 1000000000"),
+            std::string::npos)
+      << resumed.warnings[0];
+  EXPECT_NE(resumed.warnings[1].find("above the trial's budget"), std::string::npos)
+      << resumed.warnings[1];
+  EXPECT_NE(resumed.warnings[2].find("non-increasing"), std::string::npos) << resumed.warnings[2];
+  EXPECT_EQ(untimed(resumed.results.trials), untimed(whole.results.trials));
+  EXPECT_EQ(load_results(damaged.path).trials.size(), 12u);
+}
+
+// A journal that is a FIFO would block `run` forever; it is refused, naming it.
+TEST(Journal, AJournalThatIsNotAFileIsRefused) {
+  TemporaryDirectory dir("fifo");
+  ASSERT_EQ(::mkfifo((dir.path / "journal.jsonl").c_str(), 0644), 0);
+  try {
+    run(parse_campaign(kCampaign, "journal.toml"), dir.path);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("journal.jsonl: cannot be read: it is a FIFO"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(Journal, ADamagedHeaderIsRefused) {

@@ -26,7 +26,7 @@ ResultSet example() {
   results.machine = {{"cores", 2}};
   results.campaign.name = "example";
   results.campaign.budget = 100;
-  results.campaign.repetitions = {1};
+  results.campaign.repetitions = {1, 2};
   results.campaign.problems = {"robot-apr20-case1"};
   results.campaign.solvers = {{"mc-b8", "mc", {{"batch_size", "8"}}}};
   results.campaign.targets = {{"robot-apr20-case1", {10.0, 3.15}}};
@@ -99,6 +99,11 @@ TEST(Results, BadFilesAreNamedWithTheFault) {
   const auto missing = dir.path / "nothing";
   EXPECT_NE(load_error(missing).find(missing.string() + ": cannot be read"), std::string::npos);
   EXPECT_NE(load_error(dir.path).find("results.json: cannot be read"), std::string::npos);
+
+  // /dev/zero never ends: refused before reading, as every file that is not a regular one.
+  EXPECT_NE(load_error("/dev/zero").find("/dev/zero: cannot be read: it is a device or socket"),
+            std::string::npos)
+      << load_error("/dev/zero");
 
   const auto file = dir.path / "bad.json";
   std::ofstream(file) << "{ not json";
@@ -212,9 +217,34 @@ TEST_F(ResultsChecks, DuplicateTrials) {
                          "repetition 1): a duplicate of trial 0"),
             std::string::npos)
       << message;
-  // Another repetition with the same seed is another trial.
+  // Another repetition with the same seed is another trial...
   json["trials"][2]["repetition"] = 3;
+  json["campaign"]["repetitions"].push_back(3);
   EXPECT_EQ(error_of(json), "");
+  // ...but one repetition with another seed is a second run of the same trial.
+  json = valid;
+  json["trials"].push_back(json["trials"][0]);
+  json["trials"][2]["seed"] = 7;
+  EXPECT_NE(error_of(json).find("a duplicate of trial 0 (the same problem, solver and "
+                                "repetition)"),
+            std::string::npos)
+      << error_of(json);
+}
+
+// Trials outside their campaign (merge would drop them silently) and a negative time limit.
+TEST_F(ResultsChecks, TrialsOfTheCampaignOnly) {
+  nlohmann::json json = valid;
+  json["trials"][0]["problem"] = "sphere-2";
+  EXPECT_TRUE(Holds(error_of(json), "problem sphere-2 is not one of the campaign's problems"));
+  json = valid;
+  json["trials"][0]["solver"] = "ga";
+  EXPECT_TRUE(Holds(error_of(json), "solver 'ga' is not a label of the campaign's solvers"));
+  json = valid;
+  json["trials"][1]["repetition"] = 9;
+  EXPECT_TRUE(Holds(error_of(json), "repetition 9 is not one of the campaign's repetitions"));
+  json = valid;
+  json["campaign"]["max_wall_seconds"] = -1;
+  EXPECT_TRUE(Holds(error_of(json), "max_wall_seconds is -1.0; expected a positive number"));
 }
 
 TEST_F(ResultsChecks, TracesOutOfOrder) {

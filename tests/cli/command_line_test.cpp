@@ -3,6 +3,7 @@
 // that fails exits 3; nothing wraps, saturates or hangs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -115,6 +116,41 @@ TEST(CommandLine, EveryParseErrorExitsTwo) {
   }
   EXPECT_EQ(gfobench({"--help"}, dir).status, 0);
   EXPECT_TRUE(has(gfobench({"--help"}, dir).out, "Exit status"));
+}
+
+// An empty path or address (a shell variable left empty) is refused by name, not read as the
+// default folder or printed as http://:PORT/.
+TEST(CommandLine, EmptyPathsAndAddressesAreRefused) {
+  TemporaryDirectory dir("cli-empty");
+  const std::vector<std::vector<std::string>> commands = {
+      {"run", "--out", ""},
+      {"merge", "a.json", "b.json", "--out", ""},
+      {"report", "a.json", "--out", ""},
+      {"compare", "a.json", "b.json", "--out", ""},
+      {"export", "a.json", "--format", "coco", "--out", ""},
+      {"solve", "--problem", "branin", "--solver", "mc", "--json", ""},
+      {"studio", "--host", ""},
+      {"compare-builds", "a", "b", "--out", ""},
+  };
+  for (const auto& command : commands) {
+    const ProgramRun run = gfobench(command, dir);
+    EXPECT_EQ(run.status, 2) << command.front() << ": " << run.err;
+    EXPECT_TRUE(has(run.err, "an empty value")) << command.front() << ": " << run.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "out"));
+}
+
+// `--` before negative coordinates is a separator, not a coordinate.
+TEST(CommandLine, EvalTakesCoordinatesAfterTheSeparator) {
+  TemporaryDirectory dir("cli-eval-separator");
+  const ProgramRun run = gfobench({"eval", "branin", "--", "-1", "2"}, dir);
+  EXPECT_EQ(run.status, 0) << run.err;
+  // Branin at (-1, 2): (2 - 5.1/(4 pi^2) + 5/pi * -1 - 6)^2 + 10 (1 - 1/(8 pi)) cos(-1) + 10.
+  const double pi = 3.141592653589793;
+  const double a = 2 - 5.1 / (4 * pi * pi) + 5 / pi * -1 - 6;
+  const double expected = a * a + 10 * (1 - 1 / (8 * pi)) * std::cos(-1.0) + 10;
+  const auto last = run.out.substr(run.out.rfind('\n', run.out.size() - 2) + 1);
+  EXPECT_NEAR(std::stod(last), expected, 1e-12 * expected) << run.out;
 }
 
 TEST(CommandLine, UnwritableJsonPathIsRefusedBeforeTheRun) {

@@ -180,5 +180,47 @@ TEST(Export, RefusesResultSetsWithNothingToWrite) {
   std::filesystem::remove_all(dir);
 }
 
+// A label with quotes, commas and '=' cannot add fields to a COCO .info header: cocopp would
+// read "x', funcId = 99, algId = 'evil" as funcId 99.
+TEST(CocoExport, ALabelCannotAddInfoFields) {
+  campaign::ResultSet set = hand_set();
+  const std::string label = "x', funcId = 99, algId = 'evil";
+  set.campaign.solvers[0].label = label;
+  for (auto& trial : set.trials)
+    trial.label = label;
+  const auto dir = fresh_folder("info-label");
+  export_coco(set, dir);
+  const std::string info = read_file(dir / folder_name(label) / "bbobexp_f1.info");
+  EXPECT_EQ(info.find("funcId = 99"), std::string::npos) << info;
+  EXPECT_NE(info.find("funcId = 1, DIM = 2"), std::string::npos) << info;
+  EXPECT_NE(info.find("algId = 'x__ funcId _ 99_ algId _ _evil'"), std::string::npos) << info;
+  std::filesystem::remove_all(dir);
+}
+
+// Labels "cma es" and "cma_es" both map to folder cma_es: refused by both exports before
+// anything is written, naming both (4 of 8 runs were lost before).
+TEST(Export, LabelsThatShareAFolderAreRefused) {
+  campaign::ResultSet set = hand_set();
+  set.campaign.solvers.push_back({"cma_es", "cmaes", {{"sigma0", "0.3"}}});
+  for (std::size_t i = 0; i < 4; ++i) {
+    campaign::Trial trial = set.trials[i];
+    trial.label = "cma_es";
+    set.trials.push_back(trial);
+  }
+  const auto dir = fresh_folder("collide");
+  for (const auto& exporter : {export_coco, export_iohprofiler}) {
+    try {
+      exporter(set, dir);
+      ADD_FAILURE() << "expected a refusal";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what())
+                    .find("solver labels 'cma es' and 'cma_es' both export to folder 'cma_es'"),
+                std::string::npos)
+          << error.what();
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 }  // namespace
 }  // namespace gfo::data_export

@@ -153,6 +153,7 @@ inline campaign::Conditions steady_conditions() {
   campaign::ConditionsBlock block;
   block.end_seconds = 1.0;
   block.load_average = block.other_cpu = block.steal = 0.0;
+  block.runnable = 3.0;
   block.calibration_start = block.calibration_end = block.calibration = {0.01, 0.01};
   return {{block}};
 }

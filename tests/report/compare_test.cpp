@@ -203,6 +203,7 @@ campaign::ResultSet make(const Synthetic& setup) {
     trial.run.problem = "p";
     trial.run.seed = setup.first_seed + i;
     trial.repetition = i + 1;
+    set.campaign.repetitions.push_back(i + 1);
     trial.run.budget = trial.run.evaluations = 100;
     trial.run.best_f = setup.best_f[i];
     trial.run.termination = Termination::budget_exhausted;
@@ -402,6 +403,26 @@ TEST(CompareConditions, TimesUnderOtherConditionsAreNotRegressions) {
   EXPECT_FALSE(forced_wall.regression);
 }
 
+// Two more threads taking turns on the cores (5 against 3 running or ready to run), the other
+// figures alike: the times are not comparable, and no regression.
+TEST(CompareConditions, MoreThreadsTakingTurnsAreOtherConditions) {
+  const auto base = make({spread(10, 1.0)});
+  Synthetic slow{spread(10, 1.0)};
+  for (std::size_t i = 0; i < 10; ++i)
+    slow.wall_seconds.push_back(10.0 + static_cast<double>(i));
+  campaign::ResultSet busy = make(slow);
+  busy.conditions.blocks[0].runnable = 5.0;
+  campaign::ResultSet quiet = base;
+  quiet.conditions.blocks[0].runnable = 3.0;
+  const Comparison c = compare_results(quiet, busy, {});
+  ASSERT_EQ(c.conditions_differences.size(), 1u);
+  EXPECT_EQ(c.conditions_differences[0],
+            "threads running or ready to run averaged 5 in NEW and 3 in BASE, apart by more than "
+            "0.5: the trials took turns on the cores with more or fewer others");
+  EXPECT_FALSE(measure(c.pairs.at(0), "wall_seconds").comparable);
+  EXPECT_EQ(c.regressions(), 0u);
+}
+
 // The sets alike as a whole, but the pair's trials all started in a block where other
 // processes kept 2 cores busy (one second of a 101-second run): that pair's times are not
 // comparable, and a note says why.
@@ -429,6 +450,30 @@ TEST(CompareConditions, APairsOwnBlocksDecide) {
   EXPECT_EQ(c.regressions(), 0u);
   EXPECT_NE(format_text(c).find("p / s: times under other conditions"), std::string::npos)
       << format_text(c);
+}
+
+// BASE ran {s, t}, NEW only {s}, the same trials: no test regresses, but the coverage NEW
+// lost cannot be called clean: inconclusive, with the missing pair named.
+TEST(Compare, APairMissingFromNewIsInconclusive) {
+  campaign::ResultSet base = make({spread(10, 1.0)});
+  const campaign::ResultSet next = base;
+  base.campaign.solvers.push_back({"t", "t", {}});
+  for (std::size_t i = 0; i < 10; ++i) {
+    campaign::Trial trial = base.trials[i];
+    trial.label = trial.solver_id = trial.run.solver = "t";
+    base.trials.push_back(trial);
+  }
+  const Comparison c = compare_results(base, next, {});
+  EXPECT_EQ(c.regressions(), 0u);
+  ASSERT_EQ(c.missing_pairs.size(), 1u);
+  EXPECT_EQ(c.missing_pairs[0], "p / t");
+  EXPECT_TRUE(c.inconclusive());
+  EXPECT_EQ(exit_status(c), kCompareInconclusive);
+  EXPECT_NE(format_text(c).find("NEW has no trials of 1 (problem, solver) pair of BASE: p / t"),
+            std::string::npos)
+      << format_text(c);
+  // The other way round NEW covers more: nothing lost.
+  EXPECT_EQ(exit_status(compare_results(next, base, {})), kCompareNoRegression);
 }
 
 // 0.0397 <= 0.05, so a complete separation is a regression. With 7 tests (two targets more) it

@@ -289,6 +289,19 @@ TEST_F(StudioApi, AnswersUnknownRoutesWithJson) {
   EXPECT_TRUE(mentions(answer.body, "no API route")) << answer.body;
 }
 
+// A problem id with parameters in a query, as written and URL-encoded, is the id; a byte that
+// is not UTF-8 (%ff) is refused as JSON with status 400, not a 500 with nlohmann's message.
+TEST_F(StudioApi, QueriesKeepTheirValuesWhole) {
+  for (const char* query : {"problem=bbob-f1-2:instance=3", "problem=bbob-f1-2%3Ainstance%3D3"}) {
+    const Answer answer = get(std::string("/api/landscape?resolution=11&") + query);
+    EXPECT_EQ(answer.status, 200) << query << ": " << answer.body;
+    EXPECT_EQ(answer.body.value("problem", ""), "bbob-f1-2:instance=3") << answer.body;
+  }
+  const Answer bad = get("/api/landscape?problem=%ff");
+  EXPECT_EQ(bad.status, 400) << bad.body;
+  EXPECT_TRUE(mentions(bad.body, "unknown problem")) << bad.body;
+}
+
 // Caps that refuse at once: no room for a job, two sessions, a time limit every run meets.
 class StudioApiAtItsCaps : public StudioApi {
  protected:

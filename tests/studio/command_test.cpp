@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include <gfo/studio/server.hpp>
+
 #include "tests/run_program.hpp"
 
 namespace {
@@ -51,6 +53,17 @@ TEST(StudioCommand, RefusesAPortItCannotHave) {
   EXPECT_EQ(busy.status, 2) << busy.err;
   EXPECT_NE(busy.err.find("cannot listen on 127.0.0.1:" + std::to_string(port)), std::string::npos)
       << busy.err;
+}
+
+// Any address but a loopback one is warned about: whoever reaches it may run jobs here.
+TEST(StudioCommand, WarnsOfAnAddressOthersCanReach) {
+  for (const char* host : {"0.0.0.0", "::", "192.168.1.5", "example.org"}) {
+    const auto warning = gfo::studio::exposure_warning(host);
+    ASSERT_TRUE(warning.has_value()) << host;
+    EXPECT_NE(warning->find("anyone who can connect to this port can run jobs"), std::string::npos);
+  }
+  for (const char* host : {"127.0.0.1", "127.0.0.2", "localhost", "::1"})
+    EXPECT_FALSE(gfo::studio::exposure_warning(host).has_value()) << host;
 }
 
 }  // namespace

@@ -5,7 +5,8 @@
 // Contract:
 // - A ConditionsMonitor runs beside the trials of one call of run_campaign. Every
 //   kSampleSeconds it reads /proc/loadavg (the 1-minute load average), the aggregate "cpu" line
-//   of /proc/stat (busy and steal ticks of all cores) and this process's CPU time (getrusage):
+//   of /proc/stat (busy and steal ticks of all cores) and its procs_running (threads running or
+//   ready to run), and this process's CPU time (getrusage):
 //   the CPU time that other processes took is the machine's busy time less ours. Every
 //   kBlockSeconds, and when the monitor stops, it closes a block with a calibration.
 // - A calibration times two fixed workloads, each kCalibrationRepeats times (the median is
@@ -60,9 +61,12 @@ struct ConditionsBlock {
   std::size_t run = 0;         // 0 for the first call of run into the folder, 1 the next...
   double start_seconds = 0.0;  // since that call started
   double end_seconds = 0.0;
-  double load_average = 0.0;      // mean of the 1-minute load averages sampled in the block
-  double other_cpu = 0.0;         // cores busy with other processes, mean over the block
-  double steal = 0.0;             // cores stolen by the hypervisor, mean over the block
+  double load_average = 0.0;  // mean of the 1-minute load averages sampled in the block
+  double other_cpu = 0.0;     // cores busy with other processes, mean over the block
+  double steal = 0.0;         // cores stolen by the hypervisor, mean over the block
+  // Threads running or ready to run (/proc/stat's procs_running, the monitor's own included),
+  // mean of the samples: how many took turns on the cores, whatever they did with them.
+  double runnable = 0.0;
   Calibration calibration_start;  // at the block's start (the previous block's end)
   Calibration calibration_end;    // at its end
   // The block's speed: the calibration taken while its trials ran. calibration_end for a
@@ -93,6 +97,7 @@ struct ConditionsSummary {
   double load_average = 0.0;
   double other_cpu = 0.0;
   double steal = 0.0;
+  double runnable = 0.0;
 };
 
 // `indices`: the blocks to summarise (each at most once); empty: all of them.

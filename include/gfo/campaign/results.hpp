@@ -68,6 +68,10 @@ struct ResultSet {
 nlohmann::json to_json(const Trial& trial);
 Trial trial_from_json(const nlohmann::json& json);
 
+// Throws std::invalid_argument saying what in `trial` breaks the rules load_results checks of a
+// trial (below), against `campaign`: a journal's lines are read by them too.
+void check_trial_consistency(const Trial& trial, const CampaignSpec& campaign);
+
 nlohmann::json to_json(const ResultSet& results);
 // `source` names the input in error messages.
 ResultSet result_set_from_json(const nlohmann::json& json, const std::string& source);

@@ -2,6 +2,7 @@
 // "out/x/results.json: cannot be written: No such file or directory".
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -14,7 +15,12 @@ namespace gfo {
 // effect after the write. The folder must exist.
 void write_file_atomically(const std::filesystem::path& file, std::string_view contents);
 
-// The whole content of `file`, byte for byte.
+// The most read_file reads: 4 GiB (the largest result sets are some hundreds of MB).
+inline constexpr std::size_t kMaxReadBytes = std::size_t{4} << 30;
+
+// The whole content of `file`, byte for byte. Throws std::runtime_error naming the file when it
+// cannot be read, is not a regular file (a FIFO, which would block, a device such as /dev/zero,
+// which never ends, a folder) or is larger than kMaxReadBytes.
 std::string read_file(const std::filesystem::path& file);
 
 }  // namespace gfo

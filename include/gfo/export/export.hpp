@@ -69,6 +69,11 @@ ExportOutput export_coco(const campaign::ResultSet& results, const std::filesyst
 // The folder name of a solver label (see the contract).
 std::string folder_name(const std::string& label);
 
+// Throws std::invalid_argument naming two labels of `results` that share a folder name ("mc b"
+// and "mc_b" are both mc_b): their runs would land in one folder and half of them be lost.
+// Both exports call it before writing anything.
+void check_folder_names(const campaign::ResultSet& results);
+
 // IOHexperimenter's name of BBOB function F (1..24), e.g. "RastriginRotated" for 15.
 const std::string& ioh_bbob_name(int function);
 

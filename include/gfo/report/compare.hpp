@@ -135,10 +135,14 @@ struct Comparison {
   bool conditions_compared = true;  // same conditions, or compare_times_across_conditions
   std::vector<PairComparison> pairs;
   std::vector<std::string> notes;  // what was left out and why
+  // "problem / solver" of each pair with trials in BASE and none in NEW: coverage lost, which
+  // no test can clear.
+  std::vector<std::string> missing_pairs;
 
   std::size_t regressions() const;   // regressing measures and failure regressions
   std::size_t underpowered() const;  // tested measures that cannot reach significance
-  // No regression, but an underpowered measure: "no regression" cannot be concluded.
+  // No regression, but an underpowered measure or a pair of BASE missing from NEW: "no
+  // regression" cannot be concluded.
   bool inconclusive() const;
 };
 

@@ -9,7 +9,12 @@
 //   same work at another speed, so a time ratio that large says nothing about the code);
 // - other processes took clearly different CPU: the mean cores they kept busy differ by more
 //   than kOtherCpuDifference;
-// - the hypervisor stole clearly different CPU: more than kStealDifference cores apart.
+// - the hypervisor stole clearly different CPU: more than kStealDifference cores apart;
+// - clearly more or fewer threads took turns on the cores: the mean number running or ready to
+//   run more than kRunnableDifference apart (two workers beside one busy process make about 3
+//   and the monitor 4, beside two about 5). Other processes' CPU alone cannot tell these apart:
+//   the cores are full either way (measured: 0.95 against 1.13 cores, while the trials' share
+//   of their wall time fell from 0.63 to 0.39).
 // A pair's own blocks (a few seconds of the run) are judged by the load rules only: one block's
 // calibration is a few tens of milliseconds of one thread and swings by a quarter on this
 // kind of machine as the campaign's own workers come and go (measured: 13 to 21 ms within one
@@ -26,6 +31,7 @@ namespace gfo::report {
 
 inline constexpr double kOtherCpuDifference = 0.25;  // cores
 inline constexpr double kStealDifference = 0.1;      // cores
+inline constexpr double kRunnableDifference = 0.5;   // threads
 
 enum class ConditionsScope { whole_sets, pair };
 

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace gfo::studio {
@@ -43,6 +44,11 @@ struct StudioOptions {
   std::filesystem::path web_root;  // empty: default_web_root()
   StudioLimits limits;
 };
+
+// A warning for a listening address other processes' users can reach: anything but a loopback
+// address (127.0.0.0/8, ::1, localhost). Whoever reaches the port may run jobs on this machine.
+// nullopt for loopback.
+std::optional<std::string> exposure_warning(const std::string& host);
 
 // Where the page's files are: share/gfobench/studio beside the program's folder (the build tree
 // and an installed tree both have it), else the install prefix's. Throws std::runtime_error
