@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <stdlib.h>
 
 #include <filesystem>
@@ -67,7 +69,15 @@ TEST_F(Files, ErrorsNameTheFileAndTheReason) {
             missing.string() + ": cannot be written: No such file or directory");
   EXPECT_EQ(error_of([&] { read_file(dir_ / "absent"); }),
             (dir_ / "absent").string() + ": cannot be read: No such file or directory");
-  EXPECT_EQ(error_of([&] { read_file(dir_); }), dir_.string() + ": cannot be read: Is a directory");
+  EXPECT_EQ(error_of([&] { read_file(dir_); }),
+            dir_.string() + ": cannot be read: it is a folder; expected a regular file");
+  // A FIFO would block the reader until a writer came; a device such as /dev/zero never ends.
+  ASSERT_EQ(::mkfifo((dir_ / "fifo").c_str(), 0644), 0);
+  EXPECT_EQ(error_of([&] { read_file(dir_ / "fifo"); }),
+            (dir_ / "fifo").string() + ": cannot be read: it is a FIFO; expected a regular file");
+  EXPECT_EQ(error_of([&] { read_file("/dev/zero"); }),
+            "/dev/zero: cannot be read: it is a device or socket; expected a regular file");
+  fs::remove(dir_ / "fifo");
   // A folder where the file should be: the temporary is written, the rename fails, and the
   // temporary is removed again.
   fs::create_directory(dir_ / "taken");
