@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <gfo/campaign/statistics.hpp>
 #include <gfo/problems/registry.hpp>
 #include <gfo/problems/robot_apr20.hpp>
 
@@ -64,13 +65,6 @@ Sample read_sample(Clock::time_point start) {
   return sample;
 }
 
-double median_of(std::vector<double> values) {
-  if (values.empty()) return kNaN;
-  std::sort(values.begin(), values.end());
-  const std::size_t m = values.size() / 2;
-  return values.size() % 2 ? values[m] : 0.5 * (values[m - 1] + values[m]);
-}
-
 // The dependent recurrence x <- x * a + b (a < 1, so x stays bounded): every step waits for the
 // one before, so its time is the CPU's floating-point latency, whatever the compiler does.
 double arithmetic_workload() {
@@ -99,7 +93,7 @@ double median_cpu_seconds(Work work) {
     sink = sink + work();
     times.push_back(thread_cpu_seconds() - begin);
   }
-  return median_of(times);
+  return median(times);
 }
 
 std::optional<double> optional_number(const nlohmann::json& json, const char* key) {
@@ -179,8 +173,8 @@ ConditionsSummary summarize(const Conditions& conditions, const std::vector<std:
     other += duration * block->other_cpu;
     steal += duration * block->steal;
   }
-  summary.calibration_seconds = median_of(calibrations);
-  summary.arithmetic_seconds = median_of(arithmetic);
+  summary.calibration_seconds = median(calibrations);
+  summary.arithmetic_seconds = median(arithmetic);
   summary.calibration_spread = *std::max_element(calibrations.begin(), calibrations.end()) /
                                *std::min_element(calibrations.begin(), calibrations.end());
   const double total = summary.duration_seconds;
@@ -239,22 +233,23 @@ ConditionsBlock conditions_block_from_json(const nlohmann::json& json) {
   return block;
 }
 
+nlohmann::json to_json(const ConditionsSummary& s) {
+  return {{"blocks", s.blocks},
+          {"duration_seconds", s.duration_seconds},
+          {"calibration_seconds", number_or_null(s.calibration_seconds)},
+          {"arithmetic_seconds", number_or_null(s.arithmetic_seconds)},
+          {"calibration_spread", number_or_null(s.calibration_spread)},
+          {"load_average", number_or_null(s.load_average)},
+          {"other_cpu", number_or_null(s.other_cpu)},
+          {"steal", number_or_null(s.steal)},
+          {"runnable", number_or_null(s.runnable)}};
+}
+
 nlohmann::json to_json(const Conditions& conditions) {
   nlohmann::json blocks = nlohmann::json::array();
   for (const auto& block : conditions.blocks)
     blocks.push_back(to_json(block));
-  const ConditionsSummary s = summarize(conditions);
-  return {{"blocks", blocks},
-          {"summary",
-           {{"blocks", s.blocks},
-            {"duration_seconds", s.duration_seconds},
-            {"calibration_seconds", number_or_null(s.calibration_seconds)},
-            {"arithmetic_seconds", number_or_null(s.arithmetic_seconds)},
-            {"calibration_spread", number_or_null(s.calibration_spread)},
-            {"load_average", number_or_null(s.load_average)},
-            {"other_cpu", number_or_null(s.other_cpu)},
-            {"steal", number_or_null(s.steal)},
-            {"runnable", number_or_null(s.runnable)}}}};
+  return {{"blocks", blocks}, {"summary", to_json(summarize(conditions))}};
 }
 
 Conditions conditions_from_json(const nlohmann::json& json) {

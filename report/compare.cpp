@@ -12,6 +12,7 @@
 
 #include <gfo/campaign/analysis.hpp>
 #include <gfo/campaign/machine.hpp>
+#include <gfo/campaign/statistics.hpp>
 #include <gfo/report/conditions_verdict.hpp>
 #include <gfo/report/value_format.hpp>
 
@@ -73,13 +74,6 @@ bool no_difference(std::vector<double> a, std::vector<double> b, double toleranc
   return tied(a.back(), smallest, tolerance) && tied(b.back(), smallest, tolerance) &&
          std::all_of(a.begin(), a.end(), [&](double v) { return tied(v, smallest, tolerance); }) &&
          std::all_of(b.begin(), b.end(), [&](double v) { return tied(v, smallest, tolerance); });
-}
-
-double median(std::vector<double> values) {
-  if (values.empty()) return kNaN;
-  std::sort(values.begin(), values.end());
-  const std::size_t m = values.size() / 2;
-  return values.size() % 2 ? values[m] : 0.5 * (values[m - 1] + values[m]);
 }
 
 // The blocks a group's trials started in, each once.
@@ -191,18 +185,6 @@ std::string change_name(Change change) {
 
 nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
-nlohmann::json summary_json(const campaign::ConditionsSummary& s) {
-  return {{"blocks", s.blocks},
-          {"duration_seconds", s.duration_seconds},
-          {"calibration_seconds", number_or_null(s.calibration_seconds)},
-          {"arithmetic_seconds", number_or_null(s.arithmetic_seconds)},
-          {"calibration_spread", number_or_null(s.calibration_spread)},
-          {"load_average", number_or_null(s.load_average)},
-          {"other_cpu", number_or_null(s.other_cpu)},
-          {"steal", number_or_null(s.steal)},
-          {"runnable", number_or_null(s.runnable)}};
 }
 
 std::vector<std::vector<std::string>> measure_rows(const Comparison& c) {
@@ -747,8 +729,8 @@ nlohmann::json to_json(const Comparison& c) {
           {"machine_differences", c.machine_differences},
           {"times_compared", c.times_compared},
           {"conditions",
-           {{"base", summary_json(c.base_conditions)},
-            {"new", summary_json(c.new_conditions)},
+           {{"base", campaign::to_json(c.base_conditions)},
+            {"new", campaign::to_json(c.new_conditions)},
             {"differences", c.conditions_differences},
             {"compared", c.conditions_compared}}},
           {"base", c.base_source},

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include <gfo/campaign/analysis.hpp>
+#include <gfo/campaign/statistics.hpp>
 #include <gfo/report/conditions_verdict.hpp>
 #include <gfo/report/gnuplot.hpp>
 #include <gfo/report/value_format.hpp>
@@ -31,13 +32,6 @@ std::string text_field(const nlohmann::json& machine, const char* key,
   return fallback;
 }
 
-double median(std::vector<double> values) {
-  if (values.empty()) return kNaN;
-  std::sort(values.begin(), values.end());
-  const std::size_t m = values.size() / 2;
-  return values.size() % 2 ? values[m] : 0.5 * (values[m - 1] + values[m]);
-}
-
 // Median of wall / evaluations, divided by the per-evaluation time of the set's median
 // calibration when `calibrated` (NaN without conditions).
 double per_evaluation(const campaign::GroupAnalysis& group, const campaign::Conditions& conditions,
@@ -46,7 +40,7 @@ double per_evaluation(const campaign::GroupAnalysis& group, const campaign::Cond
   for (const auto* trial : group.trials)
     if (trial->run.evaluations > 0)
       values.push_back(trial->run.wall_seconds / static_cast<double>(trial->run.evaluations));
-  double value = median(values);
+  double value = campaign::median(values);
   if (calibrated) {
     const double calibration = campaign::summarize(conditions).calibration_seconds;
     if (!(calibration > 0)) return kNaN;

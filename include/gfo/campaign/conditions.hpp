@@ -106,6 +106,7 @@ ConditionsSummary summarize(const Conditions& conditions,
 
 nlohmann::json to_json(const ConditionsBlock& block);
 ConditionsBlock conditions_block_from_json(const nlohmann::json& json);
+nlohmann::json to_json(const ConditionsSummary& summary);
 nlohmann::json to_json(const Conditions& conditions);
 // Throws std::invalid_argument naming the bad field.
 Conditions conditions_from_json(const nlohmann::json& json);
