@@ -552,10 +552,15 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
     add("cpu_seconds", MeasureKind::time, b.cpu_seconds, n.cpu_seconds);
     add("objective_seconds", MeasureKind::time, b.objective_seconds, n.objective_seconds);
     add("solver_seconds", MeasureKind::time, b.solver_seconds, n.solver_seconds);
-    // The machine's speed, NEW over BASE: the sets' median calibrations (one block's is too
-    // noisy to divide a trial by; conditions_verdict.hpp).
-    const double speed =
-        c.new_conditions.calibration_seconds / c.base_conditions.calibration_seconds;
+    // The machine's speed while the pair ran, NEW over BASE: the median calibrations of the
+    // blocks its trials started in. The speed of this kind of machine changes within a run by
+    // a third and more (measured: a pair 1.45 times slower in one run of an idle machine than in
+    // another, its blocks' calibrations alike), so the pair's own blocks, not the sets'; the
+    // sets' where a pair has none.
+    double speed =
+        pair.new_conditions.calibration_seconds / pair.base_conditions.calibration_seconds;
+    if (!(std::isfinite(speed) && speed > 0))
+      speed = c.new_conditions.calibration_seconds / c.base_conditions.calibration_seconds;
     for (auto& m : pair.measures)
       if (m.kind == MeasureKind::time && std::isfinite(speed) && speed > 0)
         m.normalised_ratio = m.ratio / speed;

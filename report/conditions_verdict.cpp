@@ -1,6 +1,7 @@
 #include <gfo/report/conditions_verdict.hpp>
 
 #include <cmath>
+#include <utility>
 
 #include <gfo/report/value_format.hpp>
 
@@ -38,6 +39,13 @@ std::vector<std::string> conditions_differences(const campaign::ConditionsSummar
   if (scope == ConditionsScope::whole_sets) {
     calibration("objective", base.calibration_seconds, next.calibration_seconds);
     calibration("arithmetic", base.arithmetic_seconds, next.arithmetic_seconds);
+    for (const auto& [side, spread] :
+         {std::pair{"BASE", base.calibration_spread}, std::pair{"NEW", next.calibration_spread}})
+      if (std::isfinite(spread) && spread > time_ratio)
+        reasons.push_back(std::string(side) + "'s calibration varied " + format_value(spread, 3) +
+                          "-fold within its run, beyond the time ratio " +
+                          format_value(time_ratio, 3) +
+                          ": the machine's speed changes more than the differences to be found");
   }
 
   const auto load = [&](const char* what, double b, double n, double limit) {

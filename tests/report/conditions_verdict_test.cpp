@@ -68,6 +68,18 @@ TEST(ConditionsVerdict, APairIsJudgedByItsLoad) {
   EXPECT_EQ(conditions_differences(base, busy, 1.1, ConditionsScope::pair).size(), 1u);
 }
 
+// A set whose own calibrations varied 1.5-fold: its machine's speed moves more than the 10 %
+// to be found, so its times are not compared (whole sets; a pair's few blocks are not judged so).
+TEST(ConditionsVerdict, AMachineWhoseSpeedMovesWithinARunIsSaid) {
+  const auto steady = summary(0.0200, 0.0), moving = summary(0.0200, 0.0, 0.0, 1.5);
+  const auto reasons = conditions_differences(steady, moving, 1.1, ConditionsScope::whole_sets);
+  ASSERT_EQ(reasons.size(), 1u);
+  EXPECT_EQ(reasons[0],
+            "NEW's calibration varied 1.5-fold within its run, beyond the time ratio 1.1: the "
+            "machine's speed changes more than the differences to be found");
+  EXPECT_TRUE(conditions_differences(steady, moving, 1.1, ConditionsScope::pair).empty());
+}
+
 TEST(ConditionsVerdict, MissingConditionsOrFiguresAreSaid) {
   campaign::ConditionsSummary none;
   const auto reasons = conditions_differences(none, summary(0.02, 0.0), 1.1, ConditionsScope::pair);

@@ -32,7 +32,8 @@
 // - A regression is a quality measure (best_f, evaluations to a target) that is worse in NEW
 //   with corrected p <= alpha, a time measure whose ratio median(NEW) / median(BASE) exceeds
 //   time_ratio with corrected p <= alpha and whose calibration-normalised ratio (the ratio
-//   divided by that of the sets' median objective calibrations) exceeds it too, or a pair whose NEW
+//   divided by that of the median objective calibrations of the blocks the pair's trials
+//   started in, the sets' where there are none) exceeds it too, or a pair whose NEW
 //   trials fail more: a trial that succeeded in BASE (not failed, a feasible point) failing or
 //   finding no feasible point with the same seed in NEW, or more such trials in NEW than in BASE,
 //   whatever the p-values.
@@ -82,8 +83,8 @@ struct MeasureComparison {
   std::vector<double> base_values, new_values;  // per trial, +infinity for unsolved
   double base_median = 0.0, new_median = 0.0;
   double ratio = 0.0;  // new_median / base_median; NaN when undefined (0/0, inf/inf)
-  // Time measures: ratio over the ratio of the sets' median calibrations; NaN without
-  // conditions.
+  // Time measures: ratio over the ratio of the pair's blocks' median calibrations; NaN
+  // without conditions.
   double normalised_ratio = std::numeric_limits<double>::quiet_NaN();
   MannWhitneyResult test;
   bool identical = false;      // no difference up to ties (see the contract): p = 1

@@ -7,6 +7,12 @@
 // - for whole sets: the calibrations differ, NEW's median of either reference workload being
 //   more than time_ratio times BASE's, or less than 1 / time_ratio times (the machine ran the
 //   same work at another speed, so a time ratio that large says nothing about the code);
+// - for whole sets: either set's block calibrations varied by more than time_ratio (largest over
+//   smallest) within its run: the machine's speed itself moves by more than the differences to
+//   be found, and a pair's few seconds may fall on a fast or a slow stretch (measured on an idle
+//   machine of this kind: blocks of 13 and 21 ms within one run, and a pair 1.45 times slower in
+//   one run than in another under the same mean conditions). compare-builds, which runs both
+//   builds on each trial back to back, is the way to compare times on such a machine;
 // - other processes took clearly different CPU: the mean cores they kept busy differ by more
 //   than kOtherCpuDifference;
 // - the hypervisor stole clearly different CPU: more than kStealDifference cores apart;
