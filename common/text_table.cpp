@@ -29,4 +29,22 @@ std::string align_columns(const std::vector<std::vector<std::string>>& rows) {
   return out;
 }
 
+std::string markdown_table(const std::vector<std::vector<std::string>>& rows,
+                           std::size_t first_number, std::size_t last_number) {
+  std::string out;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    out += "|";
+    for (const auto& cell : rows[r])
+      out += " " + cell + " |";
+    out += "\n";
+    if (r == 0) {
+      out += "|";
+      for (std::size_t i = 0; i < rows[r].size(); ++i)
+        out += i >= first_number && i <= last_number ? " ---: |" : " --- |";
+      out += "\n";
+    }
+  }
+  return out;
+}
+
 }  // namespace gfo

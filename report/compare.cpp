@@ -645,28 +645,13 @@ std::string format_markdown(const Comparison& c) {
   for (const auto& line : regressions)
     out += "- " + line + "\n";
   if (!regressions.empty()) out += "\n";
-  const auto markdown_table = [&](const std::vector<std::vector<std::string>>& rows,
-                                  std::size_t first_number, std::size_t last_number) {
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      out += "|";
-      for (const auto& cell : rows[r])
-        out += " " + cell + " |";
-      out += "\n";
-      if (r == 0) {
-        out += "|";
-        for (std::size_t i = 0; i < rows[r].size(); ++i)
-          out += i >= first_number && i <= last_number ? " ---: |" : " --- |";
-        out += "\n";
-      }
-    }
-  };
-  markdown_table(conditions_rows(c), 1, 2);
+  out += markdown_table(conditions_rows(c), 1, 2);
   out += "\n";
   const auto conditions = conditions_lines(c);
   for (std::size_t i = 0; i < conditions.size(); ++i)
     out += i == 0 ? "**" + conditions[i] + "**\n\n" : "- " + conditions[i].substr(2) + "\n";
   if (conditions.size() > 1) out += "\n";
-  markdown_table(measure_rows(c), 4, 9);
+  out += markdown_table(measure_rows(c), 4, 9);
   auto notes = option_notes(c);
   for (const auto& note : pair_conditions_notes(c))
     notes.push_back(note);

@@ -319,24 +319,10 @@ std::string format_markdown(const BuildsComparison& c) {
     out += "- " + line + "\n";
   for (const auto& line : times)
     out += "- " + line + "\n";
-  const auto table = [&](const std::vector<std::vector<std::string>>& rows) {
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      out += "|";
-      for (const auto& cell : rows[r])
-        out += " " + cell + " |";
-      out += "\n";
-      if (r == 0) {
-        out += "|";
-        for (std::size_t i = 0; i < rows[r].size(); ++i)
-          out += i >= 3 && i <= 7 ? " ---: |" : " --- |";
-        out += "\n";
-      }
-    }
-  };
   out += "\n";
-  table(overall_rows(c));
+  out += markdown_table(overall_rows(c), 3, 7);
   out += "\n";
-  table(pair_rows(c));
+  out += markdown_table(pair_rows(c), 3, 7);
   return out;
 }
 
