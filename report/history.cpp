@@ -1,4 +1,5 @@
 #include <gfo/common/files.hpp>
+#include <gfo/common/json_parse.hpp>
 #include <gfo/common/text_table.hpp>
 #include <gfo/report/history.hpp>
 
@@ -63,7 +64,7 @@ double instructions_of(const std::string& source, const std::string& workload) {
   const auto file = folder / "instructions.json";
   if (!std::filesystem::exists(file)) return kNaN;
   try {
-    const nlohmann::json json = nlohmann::json::parse(read_file(file));
+    const nlohmann::json json = parse_json(read_file(file));
     for (const auto& entry : json.at("workloads"))
       if (entry.at("name") == workload) return entry.at("per_evaluation").get<double>();
   } catch (const std::exception&) {
