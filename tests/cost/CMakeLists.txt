@@ -1,7 +1,6 @@
 # Instruction counts (scripts/instruction-count.sh, docs/instruction-counts.md): two runs of one
 # binary count the same instructions in every workload, and the comparison gives its verdicts
 # and exit statuses on hand-made files (the *.json here).
-find_program(GFO_TEST_PYTHON3 NAMES python3 REQUIRED)
 add_test(NAME cost_compare
   COMMAND ${GFO_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_test.py
     ${PROJECT_SOURCE_DIR}/scripts/instruction_count.py ${CMAKE_CURRENT_SOURCE_DIR}
