@@ -51,6 +51,21 @@ std::uint64_t trial_budget(const CampaignSpec& spec, std::size_t dimension) {
   return spec.budget;
 }
 
+std::string budget_description(const CampaignSpec& spec) {
+  constexpr const char* per_trial = " evaluations per trial";
+  if (!spec.budget_by_dimension.empty()) {
+    std::string text;
+    for (const auto& [dimension, budget] : spec.budget_by_dimension)
+      text +=
+          (text.empty() ? "" : ", ") + std::to_string(dimension) + "-D " + std::to_string(budget);
+    return text + per_trial;
+  }
+  if (spec.budget_per_dimension)
+    return std::to_string(*spec.budget_per_dimension) + " x D" + per_trial + " (the largest " +
+           std::to_string(spec.budget) + ")";
+  return std::to_string(spec.budget) + per_trial;
+}
+
 TrialKey trial_key(const CampaignSpec& spec, std::size_t trial_index) {
   const std::size_t repetitions = spec.repetitions.size();
   const std::size_t solvers = spec.solvers.size();

@@ -14,7 +14,7 @@ PageSection overview_section() {
                     " trials: " + std::to_string(context.problems().size()) + " problems, " +
                     std::to_string(context.solvers().size()) + " solvers, " +
                     std::to_string(spec.repetitions.size()) + " repetitions, budget " +
-                    std::to_string(spec.budget) + " evaluations per trial. Results: <code>" +
+                    campaign::budget_description(spec) + ". Results: <code>" +
                     html(context.options().source) + "</code>.</p>\n";
             body += "<table><tr><th>solver</th><th>id</th><th>options</th></tr>\n";
             for (const auto& s : spec.solvers) {

@@ -44,6 +44,19 @@ name = "bbob"
   EXPECT_EQ(trial_budget(spec, 40), 400u);
 }
 
+// The report's words for a budget say what a trial got: the budget key's value only when every
+// trial got it.
+TEST(CocoProtocol, TheBudgetIsDescribedPerDimensionWhereItIsOne) {
+  CampaignSpec spec;
+  spec.budget = 20000;
+  EXPECT_EQ(budget_description(spec), "20000 evaluations per trial");
+  spec.budget_per_dimension = 1000;
+  spec.budget = 5000;
+  EXPECT_EQ(budget_description(spec), "1000 x D evaluations per trial (the largest 5000)");
+  spec.budget_by_dimension = {{20, 400000}, {2, 200000}};
+  EXPECT_EQ(budget_description(spec), "2-D 200000, 20-D 400000 evaluations per trial");
+}
+
 TEST(CocoProtocol, BbobTargetsAreFoptPlusTenToTheK) {
   const CampaignSpec spec = parse_campaign(R"(budget = 100
 repetitions = 1

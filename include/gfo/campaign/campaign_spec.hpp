@@ -87,6 +87,11 @@ TrialKey trial_key(const CampaignSpec& spec, std::size_t trial_index);
 // listed there, else budget_per_dimension * dimension when set, else budget.
 std::uint64_t trial_budget(const CampaignSpec& spec, std::size_t dimension);
 
+// The budget in words, for reports: "10000 evaluations per trial", "1000 x D evaluations per
+// trial (the largest 5000)", or per dimension for a merged split ("2-D 200000, 20-D 400000
+// evaluations per trial").
+std::string budget_description(const CampaignSpec& spec);
+
 std::uint64_t trial_seed(std::uint64_t campaign_seed, const std::string& problem,
                          const std::string& solver_label, std::uint64_t repetition);
 
