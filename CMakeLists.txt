@@ -53,6 +53,11 @@ add_subdirectory(report)
 add_subdirectory(export)
 add_subdirectory(studio)
 add_subdirectory(cli)
+# The problem families that bring more than their problems keep all of it in their folder: each
+# adds its files to the target of the layer they belong to (problem, report section, studio
+# lesson), so the layers depend on each other as before.
+add_subdirectory(problems/bbob)
+add_subdirectory(problems/robot_apr20)
 
 # Everything at once: what an outside project links.
 add_library(gfo_gfobench INTERFACE)

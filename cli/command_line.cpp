@@ -6,7 +6,7 @@
 #include <gfo/common/suggest.hpp>
 #include "cli/commands.hpp"
 
-namespace gfo {
+namespace gfo::cli {
 
 namespace {
 
@@ -72,4 +72,4 @@ int run_command_line(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace gfo
+}  // namespace gfo::cli

@@ -2,5 +2,5 @@
 #include <gfo/cli/command_line.hpp>
 
 int main(int argc, char** argv) {
-  return gfo::run_command_line(argc, argv);
+  return gfo::cli::run_command_line(argc, argv);
 }

@@ -237,9 +237,10 @@ ProblemOutline outline_problem(std::string_view id) {
     outline = build_from_id(id, parsed, parsed.family->outline);
   } else {
     const Problem problem = make_problem(id);
-    outline = {
-        problem.id, problem.dimension(),
-        problem.best_known ? std::optional<double>(problem.best_known->value) : std::nullopt};
+    outline.id = problem.id;
+    outline.dimension = problem.dimension();
+    if (problem.best_known)
+      outline.best_known_value = problem.best_known->value;
   }
   outline.key = problem_key(outline.id);
   return outline;

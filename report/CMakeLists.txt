@@ -9,12 +9,10 @@ gfo_library(report
   paired.cpp
   report_section.cpp
   sections/all_problems.cpp
-  sections/bbob.cpp
   sections/landscape.cpp
   sections/overview.cpp
   sections/plots.cpp
   sections/problems.cpp
-  sections/robot_apr20.cpp
   sections/summary.cpp
   compare_builds.cpp
   value_format.cpp

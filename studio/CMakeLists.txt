@@ -8,7 +8,6 @@ gfo_library(studio
   api_support.cpp
   direct_rectangles.cpp
   jobs.cpp
-  robot_lesson.cpp
   routes.cpp
   sessions.cpp
   http.cpp

@@ -1,5 +1,5 @@
 // A lesson of the studio: routes of its own under /api/sessions/S/<route>/, state kept in the
-// session, runs through the job queue. The robot's interval reduction (robot_lesson.cpp) is
+// session, runs through the job queue. The robot's interval reduction (problems/robot_apr20/studio_lesson.cpp) is
 // one; routes.cpp hands a lesson every request under its route.
 #pragma once
 
@@ -41,7 +41,8 @@ class Lesson {
                                       const std::string& body, LessonContext& context) = 0;
 };
 
-// GOOD's interval reduction on the APR 20 robot (route "robot").
+// GOOD's interval reduction on the APR 20 robot (route "robot"); with the robot, in
+// problems/robot_apr20/studio_lesson.cpp.
 std::unique_ptr<Lesson> make_robot_lesson();
 
 }  // namespace gfo::studio::detail

@@ -14,5 +14,5 @@ int main(int argc, char** argv) {
   my::register_my_solver();
   my::register_my_report_section();
   my::register_my_export_format();
-  return gfo::run_command_line(argc, argv);
+  return gfo::cli::run_command_line(argc, argv);
 }

@@ -188,7 +188,7 @@ int command_line(const std::vector<std::string>& arguments) {
     argv.push_back(argument.data());
   argv.push_back(nullptr);
   py::gil_scoped_release release;
-  return run_command_line(static_cast<int>(storage.size()), argv.data());
+  return cli::run_command_line(static_cast<int>(storage.size()), argv.data());
 }
 
 py::list option_docs(const std::vector<OptionDoc>& docs) {

@@ -1,5 +1,7 @@
 // The report's built-in sections (gfo/report/report_section.hpp lists them in page order) and
-// what several of them draw with.
+// what several of them draw with. Each is in a file of its own here, but for the sections of a
+// problem family, which live with the family: bbob_section in problems/bbob/report_section.cpp,
+// robot_apr20_section in problems/robot_apr20/report_section.cpp.
 #pragma once
 
 #include <cstdint>

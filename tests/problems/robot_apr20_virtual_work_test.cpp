@@ -1,4 +1,4 @@
-// The closed form of problems/robot_apr20.cpp against virtual work: the force at C is the
+// The closed form of problems/robot_apr20/robot_apr20.cpp against virtual work: the force at C is the
 // gradient of the potential energy of gravity and springs, written from the geometry alone in
 // tests/problems/robot_apr20_virtual_work.cpp and differentiated numerically.
 //

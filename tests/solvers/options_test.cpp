@@ -259,7 +259,7 @@ TEST(OptionTable, ListOptionsPrintsTheTable) {
   std::streambuf* saved = std::cout.rdbuf(out.rdbuf());
   char program[] = "gfobench", list[] = "list", options[] = "options", ga[] = "ga";
   char* argv[] = {program, list, options, ga, nullptr};
-  const int status = run_command_line(4, argv);
+  const int status = cli::run_command_line(4, argv);
   std::cout.rdbuf(saved);
   ASSERT_EQ(status, 0) << out.str();
   const std::string text = out.str();

@@ -14,7 +14,7 @@
 // no division by cos(phi1) or cos(phi1 - phi2)), and M5P, M7P are the spring moments (6a), (5a).
 // The constructor precomputes F0, 1/sin(phi2) and the angles of every grid point (u5 and u7 are
 // those angles over a sin(phi2) and b sin(phi2)); an evaluation is
-// then a loop over the grid with no trigonometry. problems/robot_apr20_reference.cpp keeps a direct
+// then a loop over the grid with no trigonometry. problems/robot_apr20/reference.cpp keeps a direct
 // transcription of the printed equations as the baseline it is checked and timed against.
 //
 // Against the paper: Table 2's designs give fav = 3.1488 N for case 1 (printed: 3.15 N) and

@@ -187,10 +187,14 @@ std::string bbob_view(ReportContext& context, const campaign::BbobAnalysis& bbob
       break;
     }
   body += "<h3>ERT / dimension against dimension</h3>\n";
-  for (const int function : bbob.functions)
-    body += figure_html(bbob_ert_plot(context, bbob, function, easy, final,
-                                      "bbob-ert-f" + std::to_string(function)),
-                        "f" + std::to_string(function) + ": ERT / D against D");
+  for (const int function : bbob.functions) {
+    const std::string f = std::to_string(function);
+    // Appended rather than "f" + f + ...: GCC 12 warns falsely (-Wstringop-overflow) there.
+    std::string caption = "f";
+    caption.append(f).append(": ERT / D against D");
+    body += figure_html(bbob_ert_plot(context, bbob, function, easy, final, "bbob-ert-f" + f),
+                        caption);
+  }
   return body;
 }
 
