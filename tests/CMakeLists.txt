@@ -1,12 +1,13 @@
 include(GoogleTest)
 
-# gfo_test(NAME [SERIAL] source...): one test program, its tests discovered by ctest. SERIAL
-# runs them alone, for tests that compare timings and would see the load of parallel tests.
+# gfo_test(NAME [SERIAL] source... [LINK target...]): one test program, its tests discovered by
+# ctest, linked with the problems and solvers and the LINK targets. SERIAL runs them alone, for
+# tests that compare timings and would see the load of parallel tests.
 function(gfo_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 GFO_TEST "SERIAL" "" "")
+  cmake_parse_arguments(PARSE_ARGV 1 GFO_TEST "SERIAL" "" "LINK")
   add_executable(${name} ${GFO_TEST_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE gfobench::problems gfobench::solvers GTest::gtest_main
-    Threads::Threads)
+  target_link_libraries(${name} PRIVATE gfobench::problems gfobench::solvers ${GFO_TEST_LINK}
+    GTest::gtest_main Threads::Threads)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   gfo_compile_options(${name})
   # The tests' own code at -O1 in a Release build: the code under test is the libraries', built

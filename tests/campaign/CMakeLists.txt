@@ -9,8 +9,8 @@ gfo_test(test_campaign
   journal_test.cpp
   merge_test.cpp
   footprint_test.cpp
-  conditions_test.cpp)
-target_link_libraries(test_campaign PRIVATE gfobench::campaign)
+  conditions_test.cpp
+  LINK gfobench::campaign)
 target_compile_definitions(test_campaign PRIVATE GFOBENCH_BINARY="$<TARGET_FILE:gfobench>"
   GFO_BASELINE_RESULTS="${PROJECT_SOURCE_DIR}/results/baseline-default/results.json")
 add_dependencies(test_campaign gfobench)

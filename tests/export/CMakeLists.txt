@@ -1,5 +1,5 @@
-gfo_test(test_export export_test.cpp coco_logger_test.cpp format_test.cpp)
-target_link_libraries(test_export PRIVATE gfobench::export gfobench::common)
+gfo_test(test_export export_test.cpp coco_logger_test.cpp format_test.cpp
+  LINK gfobench::export gfobench::common)
 # The files COCO's own bbob logger wrote, with their provenance (README.md there).
 target_compile_definitions(test_export PRIVATE
   GFO_COCO_LOGGER_DIR="${PROJECT_SOURCE_DIR}/tests/data/coco-logger")

@@ -1,7 +1,6 @@
 gfo_test(test_evaluator evaluator_test.cpp)
 gfo_test(test_solver_contract solver_contract_test.cpp)
-gfo_test(test_solver_options options_test.cpp)
-target_link_libraries(test_solver_options PRIVATE gfobench::cli)
+gfo_test(test_solver_options options_test.cpp LINK gfobench::cli)
 gfo_test(test_cmaes cmaes_test.cpp)
 gfo_test(test_ga ga_test.cpp)
 gfo_test(test_ga_frame ga_frame_test.cpp)

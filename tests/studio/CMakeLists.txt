@@ -5,9 +5,8 @@
 # implementation of HTTP other than the server's own.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GFO_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-gfo_test(test_studio api_test.cpp command_test.cpp hostile_test.cpp recording_test.cpp)
-target_link_libraries(test_studio PRIVATE gfobench::studio gfobench::campaign
-  PkgConfig::GFO_HTTPLIB nlohmann_json::nlohmann_json)
+gfo_test(test_studio api_test.cpp command_test.cpp hostile_test.cpp recording_test.cpp
+  LINK gfobench::studio gfobench::campaign PkgConfig::GFO_HTTPLIB nlohmann_json::nlohmann_json)
 target_compile_definitions(test_studio PRIVATE
   GFO_STUDIO_WEB_ROOT="${PROJECT_SOURCE_DIR}/studio/web" GFOBENCH_BINARY="$<TARGET_FILE:gfobench>")
 add_dependencies(test_studio gfobench)
