@@ -12,6 +12,7 @@ gfo_library(solvers
   geometric.cpp
   mc.cpp
   mc_reduce.cpp
+  nlopt_methods.cpp
   nlopt_solver.cpp
   options.cpp
   random.cpp
@@ -44,7 +45,7 @@ target_compile_options(gfo_pagmo_adapter PRIVATE -Wall -Wextra -ffp-contract=off
 target_compile_definitions(gfo_pagmo_adapter PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 target_include_directories(gfo_pagmo_adapter PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(gfo_pagmo_adapter PRIVATE Pagmo::pagmo)
-target_sources(gfo_solvers PRIVATE pagmo_solver.cpp)
+target_sources(gfo_solvers PRIVATE pagmo_methods.cpp pagmo_solver.cpp)
 target_link_libraries(gfo_solvers PRIVATE gfo_pagmo_adapter)
 # Installed beside libgfo_solvers, which a static build links with it.
 set_property(GLOBAL APPEND PROPERTY GFO_LIBRARIES gfo_pagmo_adapter)

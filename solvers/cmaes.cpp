@@ -21,7 +21,7 @@ namespace gfo {
 
 const OptionTable<CmaesOptions>& CmaesOptions::table() {
   static const OptionTable<CmaesOptions> table = [] {
-    OptionTable<CmaesOptions> t("cmaes");
+    OptionTable<CmaesOptions> t{std::string(Cmaes::kLabel.id)};
     using O = CmaesOptions;
     t.option(&O::restarts, "restarts", kCmaesRestarts,
              "none, ipop (growing population) or bipop (large and small populations)");
@@ -541,7 +541,7 @@ class Run {
 }  // namespace
 
 Cmaes::Cmaes(const Options& options)
-    : Solver("cmaes", checked_options_map(options)), options_(options) {}
+    : Solver(std::string(kLabel.id), checked_options_map(options)), options_(options) {}
 
 std::optional<std::string> Cmaes::precheck(std::size_t dimension) const {
   const double n = static_cast<double>(dimension);
@@ -550,7 +550,7 @@ std::optional<std::string> Cmaes::precheck(std::size_t dimension) const {
                              options_.lazy_gap)
           .lambda);
   const double bytes = 8.0 * (5 * n * n + 3 * lambda * n);
-  return memory_precheck("cmaes", "the dimension",
+  return memory_precheck(id(), "the dimension",
                          std::to_string(dimension) + " (lambda " + format_real(lambda) + ")",
                          bytes);
 }

@@ -8,7 +8,7 @@ namespace gfo {
 
 const OptionTable<MonteCarloOptions>& MonteCarloOptions::table() {
   static const OptionTable<MonteCarloOptions> table = [] {
-    OptionTable<MonteCarloOptions> t("mc");
+    OptionTable<MonteCarloOptions> t{std::string(MonteCarlo::kLabel.id)};
     t.option(&MonteCarloOptions::batch_size, "batch_size", "points drawn and evaluated together")
         .at_least(1);
     return t;
@@ -17,7 +17,7 @@ const OptionTable<MonteCarloOptions>& MonteCarloOptions::table() {
 }
 
 MonteCarlo::MonteCarlo(const Options& options)
-    : Solver("mc", checked_options_map(options)), options_(options) {}
+    : Solver(std::string(kLabel.id), checked_options_map(options)), options_(options) {}
 
 std::string MonteCarlo::minimize(Evaluator& evaluator, std::uint64_t seed) const {
   Rng rng(seed);
@@ -37,7 +37,7 @@ std::string MonteCarlo::minimize(Evaluator& evaluator, std::uint64_t seed) const
 
 std::optional<std::string> MonteCarlo::precheck(std::size_t dimension) const {
   return memory_precheck(
-      "mc", "batch_size", std::to_string(options_.batch_size),
+      id(), "batch_size", std::to_string(options_.batch_size),
       static_cast<double>(options_.batch_size) * 8.0 * (static_cast<double>(dimension) + 1));
 }
 

@@ -27,7 +27,7 @@ void reduce_interval(double lower, double upper, double centre, double factor, d
 
 const OptionTable<McReduceOptions>& McReduceOptions::table() {
   static const OptionTable<McReduceOptions> table = [] {
-    OptionTable<McReduceOptions> t("mc-reduce");
+    OptionTable<McReduceOptions> t{std::string(McReduce::kLabel.id)};
     t.option(&McReduceOptions::stage_size, "stage_size",
              "uniform points per stage, drawn in the current intervals")
         .at_least(1);
@@ -45,7 +45,7 @@ const OptionTable<McReduceOptions>& McReduceOptions::table() {
 }
 
 McReduce::McReduce(const Options& options)
-    : Solver("mc-reduce", checked_options_map(options)), options_(options) {}
+    : Solver(std::string(kLabel.id), checked_options_map(options)), options_(options) {}
 
 std::string McReduce::minimize(Evaluator& evaluator, std::uint64_t seed) const {
   Rng rng(seed);

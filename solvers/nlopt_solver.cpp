@@ -19,6 +19,21 @@ namespace {
 // What a callback returns once the run is being stopped: NLopt discards it after force_stop.
 constexpr double kHarmless = HUGE_VAL;
 
+bool has_population(NloptMethod method) {
+  return method == NloptMethod::crs2 || method == NloptMethod::isres ||
+         method == NloptMethod::esch || method == NloptMethod::mlsl_lds;
+}
+
+bool is_local(NloptMethod method) {
+  return method == NloptMethod::bobyqa || method == NloptMethod::neldermead ||
+         method == NloptMethod::sbplx || method == NloptMethod::cobyla;
+}
+
+// ISRES and COBYLA take the constraints themselves.
+bool handles_constraints(NloptMethod method) {
+  return method == NloptMethod::isres || method == NloptMethod::cobyla;
+}
+
 nlopt::algorithm algorithm_of(NloptMethod method) {
   switch (method) {
     case NloptMethod::crs2:
@@ -157,91 +172,6 @@ void constraints(unsigned m, double* g, unsigned /*n*/, const double* x, double*
   }
 }
 
-}  // namespace
-
-std::string_view nlopt_solver_id(NloptMethod method) {
-  const std::string_view id = name_of<NloptMethod>(kNloptSolverIds, method);
-  return id.empty() ? "nlopt-unknown" : id;
-}
-
-namespace {
-
-OptionTable<NloptOptions> make_option_table(NloptMethod method) {
-  const std::string id(nlopt_solver_id(method));
-  OptionTable<NloptOptions> table(id);
-  if (NloptOptions(method).has_population()) {
-    table
-        .option(&NloptOptions::population, "population",
-                method == NloptMethod::mlsl_lds
-                    ? "random (low-discrepancy) points per MLSL iteration; 0 = NLopt's default (4)"
-                    : "population size (ESCH: parents, with 1.5 times as many offspring); 0 = "
-                      "NLopt's default (CRS2: 10(n+1), ISRES: 20(n+1), ESCH: 40)")
-        .range(0, NloptOptions::kMaxPopulation);
-  } else {
-    // Not an option of DIRECT, but a field all methods share: refused if set in code.
-    table.check([id](const NloptOptions& options) {
-      if (options.population != 0)
-        refuse_option(id, "population", std::to_string(options.population),
-                      "0: this method has no population");
-    });
-  }
-  table
-      .option(&NloptOptions::xtol_rel, "xtol_rel",
-              "stop when a step changes x by less than this fraction; 0 = off")
-      .at_least(0.0);
-  table
-      .option(&NloptOptions::ftol_rel, "ftol_rel",
-              "stop when a step changes f by less than this fraction; 0 = off")
-      .at_least(0.0);
-  const NloptOptions defaults(method);
-  if (defaults.is_local() || method == NloptMethod::mlsl_lds) {
-    table
-        .option(&NloptOptions::xtol_abs, "xtol_abs",
-                "stop a local run when a step changes every x_i by less than this fraction of "
-                "its side of the box; 0 = off")
-        .range(0.0, 1.0);
-    table
-        .option(&NloptOptions::initial_step, "initial_step",
-                "first step of a local run, a fraction of each side of the box; 0 = NLopt's")
-        .range(0.0, 1.0);
-  }
-  if (defaults.is_local())
-    table.option(&NloptOptions::restarts, "restarts",
-                 "restart from a uniform point in the box each time a run converges");
-  if (method == NloptMethod::mlsl_lds)
-    table.option(&NloptOptions::local_method, "local_method", kNloptLocals,
-                 "the local method MLSL runs from its starting points");
-  return table;
-}
-
-// The method fixes the options, not the struct: checked and written by its table.
-ParameterMap checked_nlopt_options(const NloptOptions& options) {
-  const auto& table = NloptOptions::table(options.method);
-  table.validate(options);
-  return table.to_map(options);
-}
-
-}  // namespace
-
-const OptionTable<NloptOptions>& NloptOptions::table(NloptMethod method) {
-  // One table per method, in the order of kNloptSolverIds.
-  static const std::vector<OptionTable<NloptOptions>> tables = [] {
-    std::vector<OptionTable<NloptOptions>> made;
-    for (const auto& entry : kNloptSolverIds)
-      made.push_back(make_option_table(entry.value));
-    return made;
-  }();
-  for (std::size_t i = 0; i < std::size(kNloptSolverIds); ++i)
-    if (kNloptSolverIds[i].value == method) return tables[i];
-  throw std::logic_error("unknown NloptMethod");
-}
-
-NloptSolver::NloptSolver(const NloptOptions& options)
-    : Solver(std::string(nlopt_solver_id(options.method)), checked_nlopt_options(options)),
-      options_(options) {}
-
-namespace {
-
 // The doubles NLopt 2.7's local methods allocate at dimension n (their working space, which
 // grows as n^2): COBYLA's w of n (3n + 2m + 11) + 4m + 6 with m = 2n + constraints, since NLopt
 // turns each finite bound into a constraint (cobyla.c; a few constraints are left out of the
@@ -284,20 +214,20 @@ std::optional<NloptLocal> local_of(NloptMethod method) {
 }  // namespace
 
 std::optional<std::string> NloptSolver::precheck(std::size_t dimension) const {
-  const std::string id(nlopt_solver_id(options_.method));
+  const std::string& id = Solver::id();
   const double n = static_cast<double>(dimension);
   // A local method's n^2 working space, also inside MLSL. Beyond the 4 GiB cap COBYLA's int
   // arithmetic on its array size overflows (at n = 17500), which crashed the process.
-  const auto local = options_.method == NloptMethod::mlsl_lds
-                         ? std::optional<NloptLocal>(options_.local_method)
-                         : local_of(options_.method);
+  const auto local = settings_.method == NloptMethod::mlsl_lds
+                         ? std::optional<NloptLocal>(settings_.local_method)
+                         : local_of(settings_.method);
   const double local_bytes = local ? 8.0 * local_working_doubles(*local, n) : 0.0;
-  if (local && !options_.has_population())
+  if (local && !has_population(settings_.method))
     return memory_precheck(id, "the dimension", std::to_string(dimension), local_bytes);
-  if (!options_.has_population()) return std::nullopt;  // DIRECT grows with its evaluations
-  const long long given = options_.population;
+  if (!has_population(settings_.method)) return std::nullopt;  // DIRECT grows with its evaluations
+  const long long given = settings_.population;
   // NLopt's crs.c refuses a population below n + 1 (INVALID_ARGS), the simplex it reflects.
-  if (options_.method == NloptMethod::crs2 && given != 0 && static_cast<double>(given) < n + 1)
+  if (settings_.method == NloptMethod::crs2 && given != 0 && static_cast<double>(given) < n + 1)
     return id + ": population is " + std::to_string(given) +
            "; NLopt's CRS2 needs at least dimension + 1 = " + std::to_string(dimension + 1) +
            " (or 0, its default 10(n+1))";
@@ -306,7 +236,7 @@ std::optional<std::string> NloptSolver::precheck(std::size_t dimension) const {
   // 1.5 times as many offspring.
   double population = static_cast<double>(given);
   double per_member = 0.0;
-  switch (options_.method) {
+  switch (settings_.method) {
     case NloptMethod::crs2:
       if (given == 0) population = 10 * (n + 1);
       per_member = n + 8;
@@ -332,12 +262,12 @@ std::optional<std::string> NloptSolver::precheck(std::size_t dimension) const {
 }
 
 std::string NloptSolver::minimize(Evaluator& evaluator, std::uint64_t seed) const {
-  const std::string id(nlopt_solver_id(options_.method));
+  const std::string& id = Solver::id();
   const std::size_t n = evaluator.dimension();
-  const bool with_constraints = options_.handles_constraints() && evaluator.is_constrained();
+  const bool with_constraints = handles_constraints(settings_.method) && evaluator.is_constrained();
   const std::vector<double> lower(evaluator.lower().begin(), evaluator.lower().end());
   const std::vector<double> upper(evaluator.upper().begin(), evaluator.upper().end());
-  const bool local_runs = options_.is_local() || options_.method == NloptMethod::mlsl_lds;
+  const bool local_runs = is_local(settings_.method) || settings_.method == NloptMethod::mlsl_lds;
   // A fraction of each side of the box, for xtol_abs and initial_step.
   const auto of_box = [&](double fraction) {
     std::vector<double> values(n);
@@ -347,7 +277,7 @@ std::string NloptSolver::minimize(Evaluator& evaluator, std::uint64_t seed) cons
   };
   Rng rng(seed);
   for (std::uint64_t restart = 0;; ++restart) {
-    nlopt::opt opt(algorithm_of(options_.method), static_cast<unsigned>(n));
+    nlopt::opt opt(algorithm_of(settings_.method), static_cast<unsigned>(n));
     Run run(evaluator, opt, with_constraints);
     run.stop_on_nan = local_runs;
 
@@ -372,21 +302,22 @@ std::string NloptSolver::minimize(Evaluator& evaluator, std::uint64_t seed) cons
       if (evaluator.rules().target && (with_constraints || !evaluator.is_constrained()))
         opt.set_stopval(*evaluator.rules().target);
       if (evaluator.rules().max_wall_seconds) opt.set_maxtime(*evaluator.rules().max_wall_seconds);
-      if (options_.has_population()) opt.set_population(static_cast<unsigned>(options_.population));
-      if (options_.method == NloptMethod::mlsl_lds) {
+      if (has_population(settings_.method))
+        opt.set_population(static_cast<unsigned>(settings_.population));
+      if (settings_.method == NloptMethod::mlsl_lds) {
         // MLSL runs until the budget; the tolerances are those of its local runs.
-        nlopt::opt local(algorithm_of(options_.local_method), static_cast<unsigned>(n));
-        local.set_xtol_rel(options_.xtol_rel);
-        local.set_ftol_rel(options_.ftol_rel);
-        if (options_.xtol_abs > 0) local.set_xtol_abs(of_box(options_.xtol_abs));
-        if (options_.initial_step > 0) local.set_initial_step(of_box(options_.initial_step));
+        nlopt::opt local(algorithm_of(settings_.local_method), static_cast<unsigned>(n));
+        local.set_xtol_rel(settings_.xtol_rel);
+        local.set_ftol_rel(settings_.ftol_rel);
+        if (settings_.xtol_abs > 0) local.set_xtol_abs(of_box(settings_.xtol_abs));
+        if (settings_.initial_step > 0) local.set_initial_step(of_box(settings_.initial_step));
         opt.set_local_optimizer(local);
       } else {
-        opt.set_xtol_rel(options_.xtol_rel);
-        opt.set_ftol_rel(options_.ftol_rel);
-        if (local_runs && options_.xtol_abs > 0) opt.set_xtol_abs(of_box(options_.xtol_abs));
-        if (local_runs && options_.initial_step > 0)
-          opt.set_initial_step(of_box(options_.initial_step));
+        opt.set_xtol_rel(settings_.xtol_rel);
+        opt.set_ftol_rel(settings_.ftol_rel);
+        if (local_runs && settings_.xtol_abs > 0) opt.set_xtol_abs(of_box(settings_.xtol_abs));
+        if (local_runs && settings_.initial_step > 0)
+          opt.set_initial_step(of_box(settings_.initial_step));
       }
     } catch (const std::exception& error) {
       throw std::runtime_error(id + ": NLopt refused the settings: " + error.what());
@@ -428,8 +359,8 @@ std::string NloptSolver::minimize(Evaluator& evaluator, std::uint64_t seed) cons
     // MLSL, whose local run gave up on roundoff, starts afresh too (NLopt's engine goes on).
     const bool again =
         evaluator.remaining() > 0 && result != nlopt::MAXEVAL_REACHED &&
-        ((options_.is_local() && options_.restarts) ||
-         (options_.method == NloptMethod::mlsl_lds && result == nlopt::ROUNDOFF_LIMITED));
+        ((is_local(settings_.method) && settings_.restarts) ||
+         (settings_.method == NloptMethod::mlsl_lds && result == nlopt::ROUNDOFF_LIMITED));
     if (!again)
       return "NLopt: " + result_name(result) +
              (restart > 0 ? " (after " + std::to_string(restart) + " restarts)" : "");

@@ -26,50 +26,16 @@ const SolverInfo& find(std::string_view id) {
 }
 
 std::vector<SolverInfo>& registered_solvers() {
-  static std::vector<SolverInfo> infos = {
-      registered<MonteCarlo>("mc", "monte-carlo", "pure Monte Carlo: uniform samples in the box"),
-      registered<McReduce>("mc-reduce", "monte-carlo",
-                           "GOOD's Monte Carlo with interval reduction around the best"),
-      registered<GeneticAlgorithm>(
-          "ga", "genetic",
-          "GOOD's binary-coded genetic algorithm with restarts in shrunk intervals"),
-      registered<Cmaes>("cmaes", "evolution-strategy",
-                        "CMA-ES (Hansen's tutorial) with BIPOP or IPOP restarts"),
-      registered<NloptCrs2>("nlopt-crs2", "nlopt", "GN_CRS2_LM: controlled random search"),
-      registered<NloptIsres>("nlopt-isres", "nlopt", "GN_ISRES: ranking ES, constrained"),
-      registered<NloptDirect>("nlopt-direct", "nlopt", "GN_DIRECT: dividing rectangles"),
-      registered<NloptDirectL>("nlopt-direct-l", "nlopt", "GN_DIRECT_L: locally biased DIRECT"),
-      registered<NloptEsch>("nlopt-esch", "nlopt", "GN_ESCH: evolution strategy"),
-      registered<NloptMlslLds>(
-          "nlopt-mlsl-lds", "nlopt",
-          "G_MLSL_LDS: multi-level single linkage, Sobol starts, local method"),
-      registered<NloptBobyqa>("nlopt-bobyqa", "nlopt",
-                              "LN_BOBYQA: Powell's quadratic models in a box, restarted"),
-      registered<NloptNelderMead>("nlopt-neldermead", "nlopt",
-                                  "LN_NELDERMEAD: Nelder-Mead simplex, restarted"),
-      registered<NloptSbplx>("nlopt-sbplx", "nlopt",
-                             "LN_SBPLX: Rowan's Subplex (Nelder-Mead on subspaces), restarted"),
-      registered<NloptCobyla>("nlopt-cobyla", "nlopt",
-                              "LN_COBYLA: Powell's linear approximations, constrained, restarted"),
-      // pagmo2 2.18's algorithms (pagmo_solver.hpp): restarted from new populations when a run
-      // ends by itself; constraints as the Evaluator's penalty. campaigns/default.toml lists
-      // which solvers the default campaign runs.
-      registered<PagmoCmaes>("pagmo-cmaes", "pagmo", "pagmo's CMA-ES (Hansen 2006), restarted"),
-      registered<PagmoXnes>("pagmo-xnes", "pagmo",
-                            "pagmo's exponential natural evolution strategy, restarted"),
-      registered<PagmoSade>("pagmo-sade", "pagmo", "pagmo's self-adaptive DE (jDE/iDE), restarted"),
-      registered<PagmoDe1220>("pagmo-de1220", "pagmo",
-                              "pagmo's DE with self-adapted variant (pDE), restarted"),
-
-      registered<PagmoPso>("pagmo-pso", "pagmo", "pagmo's particle swarm optimisation"),
-
-      registered<PagmoGaco>("pagmo-gaco", "pagmo", "pagmo's extended ant colony optimisation"),
-      registered<PagmoSa>("pagmo-sa", "pagmo",
-                          "pagmo's simulated annealing (Corana et al. 1987), restarted"),
-      registered<PagmoAbc>("pagmo-abc", "pagmo", "pagmo's artificial bee colony"),
-
-      registered<PagmoSga>("pagmo-sga", "pagmo", "pagmo's simple genetic algorithm"),
-  };
+  static std::vector<SolverInfo> infos = [] {
+    std::vector<SolverInfo> made = {registered<MonteCarlo>(), registered<McReduce>(),
+                                    registered<GeneticAlgorithm>(), registered<Cmaes>()};
+    // NLopt's and pagmo2's methods, each family's in the order of its table
+    // (nlopt_methods.hpp, pagmo_methods.hpp). campaigns/default.toml lists which solvers the
+    // default campaign runs.
+    for (const auto& family : {family_entries<NloptFamily>(), family_entries<PagmoFamily>()})
+      made.insert(made.end(), family.begin(), family.end());
+    return made;
+  }();
   return infos;
 }
 

@@ -7,7 +7,7 @@ namespace gfo {
 
 const OptionTable<GaOptions>& GaOptions::table() {
   static const OptionTable<GaOptions> table = [] {
-    OptionTable<GaOptions> t("ga");
+    OptionTable<GaOptions> t{std::string(GeneticAlgorithm::kLabel.id)};
     t.option(&GaOptions::population, "population", "designs per generation").at_least(2);
     t.option(&GaOptions::crossover_probability, "crossover_probability",
              "probability that a variable's bit strings are crossed over")

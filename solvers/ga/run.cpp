@@ -380,7 +380,7 @@ class Run {
 }  // namespace
 
 GeneticAlgorithm::GeneticAlgorithm(const Options& options)
-    : Solver("ga", checked_options_map(options)), options_(options) {}
+    : Solver(std::string(kLabel.id), checked_options_map(options)), options_(options) {}
 
 std::string GeneticAlgorithm::minimize(Evaluator& evaluator, std::uint64_t seed) const {
   Run(options_, evaluator, seed).run();
@@ -393,13 +393,13 @@ std::optional<std::string> GeneticAlgorithm::precheck(std::size_t dimension) con
   const double per_design =
       8.0 * (2 * (2 * n + 1) + (options_.frame == GaFrame::principal ? 2 * n : 0) + 2);
   const double population = static_cast<double>(options_.population);
-  if (auto refused = memory_precheck("ga", "population", std::to_string(options_.population),
+  if (auto refused = memory_precheck(id(), "population", std::to_string(options_.population),
                                      population * per_design))
     return refused;
   const double archive = options_.restart_rule == GaRestartRule::spread
                              ? static_cast<double>(options_.archive_size)
                              : 0.0;
-  return memory_precheck("ga", "archive_size", std::to_string(options_.archive_size),
+  return memory_precheck(id(), "archive_size", std::to_string(options_.archive_size),
                          archive * 8.0 * (n + 2));
 }
 

@@ -239,7 +239,7 @@ TEST(NloptOptions, ValidateNamesFieldAndValue) {
   NloptCrs2::Options options;
   options.xtol_rel = -2.0;
   try {
-    NloptCrs2 solver(options);
+    NloptSolverFor<NloptCrs2> solver(options);
     ADD_FAILURE() << "xtol_rel = -2 was accepted";
   } catch (const std::invalid_argument& error) {
     const std::string what = error.what();
@@ -248,7 +248,7 @@ TEST(NloptOptions, ValidateNamesFieldAndValue) {
   }
   NloptIsres::Options bad_population;
   bad_population.population = -1;
-  EXPECT_THROW(NloptIsres{bad_population}, std::invalid_argument);
+  EXPECT_THROW(NloptSolverFor<NloptIsres>{bad_population}, std::invalid_argument);
 }
 
 TEST(NloptCrs2, PopulationTooSmallForTheDimensionFailsClearly) {

@@ -81,6 +81,11 @@ TEST(OptionTable, RulesBetweenFieldsNameTheOptionAndTheRule) {
   EXPECT_NO_THROW(make_solver("ga", {{"population", "20"}, {"tournament_size", "20"}}));
 }
 
+template <typename Options>
+constexpr bool kHasPopulation = requires(Options options) {
+  options.population;
+};
+
 TEST(OptionTable, FieldsSetInCodeAreCheckedByTheSameRules) {
   GaOptions ga;
   ga.frame_share = 0.0;
@@ -103,10 +108,8 @@ TEST(OptionTable, FieldsSetInCodeAreCheckedByTheSameRules) {
     EXPECT_STREQ(error.what(),
                  "solver 'ga': parameter 'coding' is 'enum value 7'; expected gray or binary");
   }
-  // DIRECT has no population option, and refuses one set in code.
-  NloptDirect::Options direct;
-  direct.population = 10;
-  EXPECT_THROW(NloptDirect{direct}, std::invalid_argument);
+  // DIRECT has no population option: neither a field to set in code nor a name to read.
+  static_assert(!kHasPopulation<NloptDirect::Options>);
   EXPECT_NE(refusal("nlopt-direct", {{"population", "0"}}).find("unknown parameter 'population'"),
             std::string::npos);
 }
@@ -199,7 +202,6 @@ TEST(OptionTable, EnumNamesAndValuesAreInverse) {
     EXPECT_EQ(value_of<GaFrame>(kGaFrames, name), value);
   }
   EXPECT_EQ(value_of<GaFrame>(kGaFrames, "rotated"), std::nullopt);
-  EXPECT_EQ(nlopt_solver_id(NloptMethod::direct_l), "nlopt-direct-l");
 }
 
 // The options map of a struct reads back to the same struct, also away from the defaults and

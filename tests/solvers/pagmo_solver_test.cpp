@@ -44,8 +44,8 @@ double median_best(const std::string& solver, const std::string& problem, std::u
 
 std::vector<std::string> pagmo_ids() {
   std::vector<std::string> ids;
-  for (const auto& entry : kPagmoSolverIds)
-    ids.emplace_back(entry.name);
+  for (const auto& info : solver_infos())
+    if (info.family == PagmoFamily::name) ids.push_back(info.id);
   return ids;
 }
 

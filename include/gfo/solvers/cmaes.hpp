@@ -179,6 +179,8 @@ struct CmaesOptions {
 
 class Cmaes final : public Solver {
  public:
+  static constexpr SolverLabel kLabel = {"cmaes", "evolution-strategy",
+                                         "CMA-ES (Hansen's tutorial) with BIPOP or IPOP restarts"};
   using Options = CmaesOptions;
   explicit Cmaes(const Options& options = {});
   std::string minimize(Evaluator& evaluator, std::uint64_t seed) const override;

@@ -66,6 +66,8 @@ struct GaOptions {
 
 class GeneticAlgorithm final : public Solver {
  public:
+  static constexpr SolverLabel kLabel = {
+      "ga", "genetic", "GOOD's binary-coded genetic algorithm with restarts in shrunk intervals"};
   using Options = GaOptions;
   explicit GeneticAlgorithm(const Options& options = {});
   std::string minimize(Evaluator& evaluator, std::uint64_t seed) const override;

@@ -15,6 +15,8 @@ struct MonteCarloOptions {
 
 class MonteCarlo final : public Solver {
  public:
+  static constexpr SolverLabel kLabel = {"mc", "monte-carlo",
+                                         "pure Monte Carlo: uniform samples in the box"};
   using Options = MonteCarloOptions;
   explicit MonteCarlo(const Options& options = {});
   std::string minimize(Evaluator& evaluator, std::uint64_t seed) const override;

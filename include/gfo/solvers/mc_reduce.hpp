@@ -38,6 +38,8 @@ struct McReduceOptions {
 
 class McReduce final : public Solver {
  public:
+  static constexpr SolverLabel kLabel = {
+      "mc-reduce", "monte-carlo", "GOOD's Monte Carlo with interval reduction around the best"};
   using Options = McReduceOptions;
   explicit McReduce(const Options& options = {});
   std::string minimize(Evaluator& evaluator, std::uint64_t seed) const override;

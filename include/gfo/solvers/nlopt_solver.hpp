@@ -1,7 +1,8 @@
-// NLopt's derivative-free methods behind gfo::Solver. Global: CRS2 with local mutation
-// (GN_CRS2_LM), ISRES (GN_ISRES), DIRECT (GN_DIRECT), DIRECT-L (GN_DIRECT_L), ESCH (GN_ESCH) and
-// MLSL with low-discrepancy (Sobol) starts (G_MLSL_LDS, Kan and Timmer 1987) around a local
-// method chosen by option `local_method`. Local: BOBYQA (LN_BOBYQA, Powell 2009), Nelder-Mead
+// NLopt's derivative-free methods behind gfo::Solver, a family of solvers (method_family.hpp)
+// whose methods, with their ids and options, are listed in nlopt_methods.hpp. Global: CRS2 with
+// local mutation (GN_CRS2_LM), ISRES (GN_ISRES), DIRECT (GN_DIRECT), DIRECT-L (GN_DIRECT_L), ESCH
+// (GN_ESCH) and MLSL with low-discrepancy (Sobol) starts (G_MLSL_LDS, Kan and Timmer 1987) around a
+// local method chosen by option `local_method`. Local: BOBYQA (LN_BOBYQA, Powell 2009), Nelder-Mead
 // (LN_NELDERMEAD, Nelder and Mead 1965), Subplex (LN_SBPLX, Rowan 1990) and COBYLA (LN_COBYLA,
 // Powell 1994).
 //
@@ -43,115 +44,67 @@
 //   FAILURE) become std::runtime_error naming the solver and the cause.
 #pragma once
 
+#include <gfo/solvers/method_family.hpp>
+#include <gfo/solvers/nlopt_methods.hpp>
 #include <gfo/solvers/solver.hpp>
 
 namespace gfo {
 
-enum class NloptMethod {
-  crs2,
-  isres,
-  direct,
-  direct_l,
-  esch,
-  bobyqa,
-  neldermead,
-  sbplx,
-  cobyla,
-  mlsl_lds
-};
-
-// The solver id of each method.
-inline constexpr EnumName<NloptMethod> kNloptSolverIds[] = {
-    {NloptMethod::crs2, "nlopt-crs2"},
-    {NloptMethod::isres, "nlopt-isres"},
-    {NloptMethod::direct, "nlopt-direct"},
-    {NloptMethod::direct_l, "nlopt-direct-l"},
-    {NloptMethod::esch, "nlopt-esch"},
-    {NloptMethod::bobyqa, "nlopt-bobyqa"},
-    {NloptMethod::neldermead, "nlopt-neldermead"},
-    {NloptMethod::sbplx, "nlopt-sbplx"},
-    {NloptMethod::cobyla, "nlopt-cobyla"},
-    {NloptMethod::mlsl_lds, "nlopt-mlsl-lds"},
-};
-
-// "nlopt-crs2", "nlopt-isres", ..., "nlopt-mlsl-lds".
-std::string_view nlopt_solver_id(NloptMethod method);
-
-// The local methods MLSL can run (option local_method).
-enum class NloptLocal { bobyqa, neldermead, sbplx, cobyla };
-inline constexpr EnumName<NloptLocal> kNloptLocals[] = {{NloptLocal::bobyqa, "bobyqa"},
-                                                        {NloptLocal::neldermead, "neldermead"},
-                                                        {NloptLocal::sbplx, "sbplx"},
-                                                        {NloptLocal::cobyla, "cobyla"}};
-
-struct NloptOptions {
-  explicit NloptOptions(NloptMethod method_ = NloptMethod::crs2) : method(method_) {
-    if (is_local() || method == NloptMethod::mlsl_lds) {
-      xtol_rel = 1e-10;
-      xtol_abs = 1e-12;
-    }
-  }
-
-  NloptMethod method;        // not an option: fixed by the solver id
+// What the engine runs: a method and the values of its options. A setting the method has no
+// option for keeps the value here, which the engine does not read for that method.
+struct NloptSettings {
+  NloptMethod method = NloptMethod::crs2;
   long long population = 0;  // CRS2, ISRES, ESCH, MLSL only; 0 = NLopt's default
-  double xtol_rel = 0.0;     // NLopt's relative x tolerance; 0 = off, the budget decides
-  double ftol_rel = 0.0;     // NLopt's relative f tolerance; 0 = off, the budget decides
-  // Local methods and MLSL's local runs only:
-  double xtol_abs = 0.0;      // absolute x tolerance, a fraction of each side of the box; 0 = off
-  double initial_step = 0.0;  // first step, a fraction of each side of the box; 0 = NLopt's
-  bool restarts = true;       // local methods: restart from a uniform point when converged
+  double xtol_rel = 0.0;
+  double ftol_rel = 0.0;
+  double xtol_abs = 0.0;                         // local methods and MLSL's local runs only
+  double initial_step = 0.0;                     // local methods and MLSL's local runs only
+  bool restarts = false;                         // local methods only
   NloptLocal local_method = NloptLocal::bobyqa;  // MLSL only
-
-  static constexpr long long kMaxPopulation = 100000000;
-
-  bool has_population() const {
-    return method == NloptMethod::crs2 || method == NloptMethod::isres ||
-           method == NloptMethod::esch || method == NloptMethod::mlsl_lds;
-  }
-  bool is_local() const {
-    return method == NloptMethod::bobyqa || method == NloptMethod::neldermead ||
-           method == NloptMethod::sbplx || method == NloptMethod::cobyla;
-  }
-  // ISRES and COBYLA take the constraints themselves.
-  bool handles_constraints() const {
-    return method == NloptMethod::isres || method == NloptMethod::cobyla;
-  }
-  // The options of `method`: population only where the method has one.
-  static const OptionTable<NloptOptions>& table(NloptMethod method);
-  bool operator==(const NloptOptions&) const = default;
 };
 
+// The engine of every NLopt method.
 class NloptSolver : public Solver {
  public:
-  explicit NloptSolver(const NloptOptions& options);
+  using Plan = NloptSettings;
+
   std::string minimize(Evaluator& evaluator, std::uint64_t seed) const override;
   // CRS2 needs a population of at least n + 1; the population's memory is capped.
   std::optional<std::string> precheck(std::size_t dimension) const override;
 
+ protected:
+  NloptSolver(std::string id, ParameterMap options, const NloptSettings& settings)
+      : Solver(std::move(id), std::move(options)), settings_(settings) {}
+
  private:
-  NloptOptions options_;
+  NloptSettings settings_;
 };
 
-// One type per method, so that the registry builds each from its own Options.
-template <NloptMethod kMethod>
-class NloptSolverFor final : public NloptSolver {
- public:
-  struct Options : NloptOptions {
-    Options() : NloptOptions(kMethod) {}
-    static const OptionTable<NloptOptions>& table() { return NloptOptions::table(kMethod); }
-  };
-  explicit NloptSolverFor(const Options& options = {}) : NloptSolver(options) {}
+struct NloptFamily {
+  static constexpr std::string_view name = "nlopt";
+  using Engine = NloptSolver;
+  using Methods = NloptMethods;
+
+  // The settings of method M: the options of its shape (nlopt_methods.hpp), by name.
+  template <typename M>
+  static NloptSettings plan(const typename M::Options& options) {
+    NloptSettings settings;
+    settings.method = M::method;
+    settings.xtol_rel = options.xtol_rel;
+    settings.ftol_rel = options.ftol_rel;
+    if constexpr (requires { options.population; }) settings.population = options.population;
+    if constexpr (requires { options.xtol_abs; }) {
+      settings.xtol_abs = options.xtol_abs;
+      settings.initial_step = options.initial_step;
+    }
+    if constexpr (requires { options.restarts; }) settings.restarts = options.restarts;
+    if constexpr (requires { options.local_method; }) settings.local_method = options.local_method;
+    return settings;
+  }
 };
 
-using NloptCrs2 = NloptSolverFor<NloptMethod::crs2>;
-using NloptIsres = NloptSolverFor<NloptMethod::isres>;
-using NloptDirect = NloptSolverFor<NloptMethod::direct>;
-using NloptDirectL = NloptSolverFor<NloptMethod::direct_l>;
-using NloptEsch = NloptSolverFor<NloptMethod::esch>;
-using NloptBobyqa = NloptSolverFor<NloptMethod::bobyqa>;
-using NloptNelderMead = NloptSolverFor<NloptMethod::neldermead>;
-using NloptSbplx = NloptSolverFor<NloptMethod::sbplx>;
-using NloptCobyla = NloptSolverFor<NloptMethod::cobyla>;
-using NloptMlslLds = NloptSolverFor<NloptMethod::mlsl_lds>;
+// The solver of an NLopt method M, as NloptSolverFor<NloptCrs2>(options).
+template <typename Method>
+using NloptSolverFor = FamilySolver<NloptFamily, Method>;
 
 }  // namespace gfo

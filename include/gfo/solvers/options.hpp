@@ -103,17 +103,22 @@ class OptionTable {
   // `solver` names the owner in messages ("ga" gives "solver 'ga': ...").
   explicit OptionTable(std::string solver) : solver_(std::move(solver)) {}
 
-  template <typename T>
-  requires std::is_same_v<T, long long> || std::is_same_v<T, double> Number<T>
-  &option(T Options::*field, std::string name, std::string description) {
+  // A field may belong to a base of Options: option structs that share fields (a solver
+  // family's) inherit them from one struct.
+  template <typename T, typename Owner>
+  requires(std::is_same_v<T, long long> || std::is_same_v<T, double>) &&
+      std::is_base_of_v<Owner, Options> Number<T>& option(T Owner::*field, std::string name,
+                                                          std::string description) {
     return add(std::make_unique<Number<T>>(field, std::move(name), std::move(description)));
   }
-  Flag& option(bool Options::*field, std::string name, std::string description) {
+  template <typename Owner>
+  requires std::is_base_of_v<Owner, Options> Flag& option(bool Owner::*field, std::string name,
+                                                          std::string description) {
     return add(std::make_unique<Flag>(field, std::move(name), std::move(description)));
   }
-  template <typename E, std::size_t N>
-  requires std::is_enum_v<E> Choice<E>
-  &option(E Options::*field, std::string name, const EnumName<E> (&names)[N],
+  template <typename E, typename Owner, std::size_t N>
+  requires std::is_enum_v<E> && std::is_base_of_v<Owner, Options> Choice<E>
+  &option(E Owner::*field, std::string name, const EnumName<E> (&names)[N],
           std::string description) {
     return add(std::make_unique<Choice<E>>(field, std::move(name), std::span(names),
                                            std::move(description)));

@@ -4,7 +4,8 @@
 // pagmo-sade (self-adaptive DE, jDE/iDE), pagmo-de1220 (pagmo's DE with self-adapted variant),
 // pagmo-pso (Poli et al. 2007), pagmo-gaco (extended ant colony, Schlueter et al. 2009),
 // pagmo-sa (Corana's simulated annealing, 1987), pagmo-abc (artificial bee colony, Karaboga
-// and Basturk 2007), pagmo-sga (simple genetic algorithm).
+// and Basturk 2007), pagmo-sga (simple genetic algorithm). They are a family of solvers
+// (method_family.hpp) whose methods, with their ids and options, are listed in pagmo_methods.hpp.
 //
 // Contract:
 // - Every point pagmo evaluates goes through the Evaluator, one evaluation each (the initial
@@ -37,123 +38,50 @@
 //   known, and otherwise end the trial as failed with pagmo's message.
 #pragma once
 
+#include <functional>
+
+#include <gfo/solvers/method_family.hpp>
+#include <gfo/solvers/pagmo_methods.hpp>
 #include <gfo/solvers/solver.hpp>
 
 namespace gfo {
 
-enum class PagmoMethod { cmaes, xnes, sade, de1220, pso, gaco, sa, abc, sga };
-
-inline constexpr EnumName<PagmoMethod> kPagmoSolverIds[] = {
-    {PagmoMethod::cmaes, "pagmo-cmaes"}, {PagmoMethod::xnes, "pagmo-xnes"},
-    {PagmoMethod::sade, "pagmo-sade"},   {PagmoMethod::de1220, "pagmo-de1220"},
-    {PagmoMethod::pso, "pagmo-pso"},     {PagmoMethod::gaco, "pagmo-gaco"},
-    {PagmoMethod::sa, "pagmo-sa"},       {PagmoMethod::abc, "pagmo-abc"},
-    {PagmoMethod::sga, "pagmo-sga"},
-};
-
-std::string_view pagmo_solver_id(PagmoMethod method);
-
-enum class PagmoDeVariants { pagmo, all };
-inline constexpr EnumName<PagmoDeVariants> kPagmoDeVariants[] = {{PagmoDeVariants::pagmo, "pagmo"},
-                                                                 {PagmoDeVariants::all, "all"}};
-enum class PagmoCrossover { exponential, binomial, single, sbx };
-inline constexpr EnumName<PagmoCrossover> kPagmoCrossovers[] = {
-    {PagmoCrossover::exponential, "exponential"},
-    {PagmoCrossover::binomial, "binomial"},
-    {PagmoCrossover::single, "single"},
-    {PagmoCrossover::sbx, "sbx"}};
-enum class PagmoMutation { polynomial, gaussian, uniform };
-inline constexpr EnumName<PagmoMutation> kPagmoMutations[] = {
-    {PagmoMutation::polynomial, "polynomial"},
-    {PagmoMutation::gaussian, "gaussian"},
-    {PagmoMutation::uniform, "uniform"}};
-enum class PagmoSelection { tournament, truncated };
-inline constexpr EnumName<PagmoSelection> kPagmoSelections[] = {
-    {PagmoSelection::tournament, "tournament"}, {PagmoSelection::truncated, "truncated"}};
-
-// The settings of all nine methods, by pagmo's names and with pagmo's defaults but where noted;
-// each method's table (table(method)) lists only its own.
-struct PagmoOptions {
-  explicit PagmoOptions(PagmoMethod method_ = PagmoMethod::cmaes) : method(method_) {}
-
-  PagmoMethod method;              // not an option: fixed by the solver id
-  long long population = 0;        // 0: the method's default (default_population)
-  bool restarts = true;            // a new population when a run ends by itself
-  double population_increase = 1;  // factor of the population at each restart
-  // CMA-ES: -1 takes pagmo's (Hansen's) defaults. sigma0 0.3 of the box (pagmo: 0.5), ftol and
-  // xtol 1e-12 (pagmo: 1e-6, which ends runs near f = 1e-6, far above the robot cases' 1e-12).
-  double cc = -1, cs = -1, c1 = -1, cmu = -1, sigma0 = 0.3;
-  double ftol = 1e-12, xtol = 1e-12;
-  bool force_bounds = true;
-  // xNES: -1 takes pagmo's defaults (sigma0 -1: pagmo's choice from the box).
-  double eta_mu = -1, eta_sigma = -1, eta_b = -1, xnes_sigma0 = -1;
-  // SaDE: mutation variant 1-18 (2: rand/1/exp), adaptation 1 (jDE) or 2 (iDE); DE1220 the same
-  // adaptation and the variants it chooses among.
-  long long variant = 2, variant_adptv = 1;
-  PagmoDeVariants allowed_variants = PagmoDeVariants::pagmo;
-  // PSO
-  double omega = 0.7298, eta1 = 2.05, eta2 = 2.05, max_vel = 0.5;
-  long long pso_variant = 5, neighb_type = 2, neighb_param = 4;
-  // GACO
-  long long ker = 63;
-  double q = 1.0, oracle = 0.0, acc = 0.01;
-  long long threshold = 1, n_gen_mark = 7, impstop = 100000, evalstop = 100000;
-  double focus = 0.0;
-  // simulated annealing
-  double ts = 10.0, tf = 0.1;
-  long long n_t_adj = 10, n_range_adj = 1, bin_size = 20;
-  double start_range = 1.0;
-  // ABC
-  long long limit = 20;
-  // SGA
-  double cr = 0.9, eta_c = 1.0, m = 0.02, param_m = 1.0;
-  long long param_s = 2;
-  PagmoCrossover crossover = PagmoCrossover::exponential;
-  PagmoMutation mutation = PagmoMutation::polynomial;
-  PagmoSelection selection = PagmoSelection::tournament;
-
-  static constexpr long long kMaxPopulation = 1 << 20;
-
-  // The population used at dimension n when `population` is 0: CMA-ES and xNES 4 + floor(3 ln n)
-  // (at least 5, pagmo's minimum), GACO ker, simulated annealing 1, the others 20.
-  std::size_t default_population(std::size_t n) const;
-  std::size_t population_at(std::size_t n) const {
-    return population > 0 ? static_cast<std::size_t>(population) : default_population(n);
-  }
-  static const OptionTable<PagmoOptions>& table(PagmoMethod method);
-  bool operator==(const PagmoOptions&) const = default;
-};
-
+// The engine of every pagmo method.
 class PagmoSolver : public Solver {
  public:
-  explicit PagmoSolver(const PagmoOptions& options);
+  // Sets the adapter's settings of a method's options, the population as given (0: the
+  // method's default).
+  using Plan = std::function<void(pagmo_adapter::Settings&)>;
+
   std::string minimize(Evaluator& evaluator, std::uint64_t seed) const override;
   // The populations pagmo refuses (below 5 for CMA-ES and xNES, 7 for SaDE and DE1220, ker for
   // GACO, 2 for ABC and SGA) and the population's memory.
   std::optional<std::string> precheck(std::size_t dimension) const override;
 
+ protected:
+  PagmoSolver(std::string id, ParameterMap options, Plan plan)
+      : Solver(std::move(id), std::move(options)), plan_(std::move(plan)) {}
+
  private:
-  PagmoOptions options_;
+  Plan plan_;
 };
 
-template <PagmoMethod kMethod>
-class PagmoSolverFor final : public PagmoSolver {
- public:
-  struct Options : PagmoOptions {
-    Options() : PagmoOptions(kMethod) {}
-    static const OptionTable<PagmoOptions>& table() { return PagmoOptions::table(kMethod); }
-  };
-  explicit PagmoSolverFor(const Options& options = {}) : PagmoSolver(options) {}
+struct PagmoFamily {
+  static constexpr std::string_view name = "pagmo";
+  using Engine = PagmoSolver;
+  using Methods = PagmoMethods;
+
+  template <typename M>
+  static PagmoSolver::Plan plan(const typename M::Options& options) {
+    return [options](pagmo_adapter::Settings& settings) {
+      configure_runs(options, settings);
+      M::configure(options, settings);
+    };
+  }
 };
 
-using PagmoCmaes = PagmoSolverFor<PagmoMethod::cmaes>;
-using PagmoXnes = PagmoSolverFor<PagmoMethod::xnes>;
-using PagmoSade = PagmoSolverFor<PagmoMethod::sade>;
-using PagmoDe1220 = PagmoSolverFor<PagmoMethod::de1220>;
-using PagmoPso = PagmoSolverFor<PagmoMethod::pso>;
-using PagmoGaco = PagmoSolverFor<PagmoMethod::gaco>;
-using PagmoSa = PagmoSolverFor<PagmoMethod::sa>;
-using PagmoAbc = PagmoSolverFor<PagmoMethod::abc>;
-using PagmoSga = PagmoSolverFor<PagmoMethod::sga>;
+// The solver of a pagmo method M, as PagmoSolverFor<PagmoCmaes>(options).
+template <typename Method>
+using PagmoSolverFor = FamilySolver<PagmoFamily, Method>;
 
 }  // namespace gfo

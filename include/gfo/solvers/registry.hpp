@@ -1,9 +1,11 @@
 // The one place where solvers are found by id.
 //
-// Adding a solver (docs/extending.md): a class S deriving from gfo::Solver, with a struct
-// S::Options whose static table() describes its options (options.hpp), in its own header and
-// source, listed in solvers/CMakeLists.txt, and `registered<S>(id, family, summary)` in the
-// table in registry.cpp; a program of its own calls register_solver instead.
+// Adding a solver (docs/extending.md): a class S deriving from gfo::Solver, with its
+// `static constexpr SolverLabel kLabel` (solver.hpp) and a struct S::Options whose static table()
+// describes its options (options.hpp), in its own header and source, listed in
+// solvers/CMakeLists.txt, and `registered<S>()` in the table in registry.cpp; a method of the
+// NLopt or pagmo family is a line of its family's table instead (method_family.hpp). A program
+// of its own calls register_solver.
 #pragma once
 
 #include <functional>
@@ -37,6 +39,13 @@ SolverInfo registered(std::string id, std::string family, std::string summary) {
             return std::make_unique<S>(read_options<typename S::Options>(options));
           },
           [] { return S::Options::table().docs(typename S::Options{}); }};
+}
+
+// The entry of one of gfobench's solvers, named by its S::kLabel.
+template <typename S>
+SolverInfo registered() {
+  return registered<S>(std::string(S::kLabel.id), std::string(S::kLabel.family),
+                       std::string(S::kLabel.summary));
 }
 
 const std::vector<SolverInfo>& solver_infos();

@@ -64,6 +64,16 @@ struct RunResult {
   std::vector<std::vector<double>> sampled_points;  // the first RunOptions::record_points
 };
 
+// A solver's name in the registry (registry.hpp): its id, by which results, messages and
+// campaign files know it, its family and its line in `gfobench list solvers`. Each of gfobench's
+// solvers declares its own, the one place its id is written: a static `kLabel` of its class, or
+// for a method of a family (method_family.hpp) the method's id and summary and the family's name.
+struct SolverLabel {
+  std::string_view id;
+  std::string_view family;
+  std::string_view summary;
+};
+
 class Solver {
  public:
   virtual ~Solver() = default;
