@@ -10,6 +10,7 @@
 
 #include <gfo/common/json_parse.hpp>
 #include <gfo/problems/registry.hpp>
+#include <gfo/solvers/nlopt_methods.hpp>
 #include <gfo/solvers/registry.hpp>
 #include <gfo/solvers/result_json.hpp>
 #include <gfo/studio/recording.hpp>
@@ -137,7 +138,7 @@ Reply Api::State::search_run(const std::shared_ptr<Session>& session,
                   {"points_per_step", run.points_per_step},
                   {"steps", steps},
                   {"states", states}};
-    if (solver->id() == "nlopt-direct" || solver->id() == "nlopt-direct-l")
+    if (solver->id() == NloptDirect::id || solver->id() == NloptDirectL::id)
       reply["direct"] = direct_json(*problem, run);
     return reply;
   });
