@@ -5,6 +5,7 @@ gfo_library(campaign
   campaign_file.cpp
   conditions.cpp
   footprint.cpp
+  launch.cpp
   machine.cpp
   merge.cpp
   paired_runner.cpp

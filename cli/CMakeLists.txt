@@ -5,6 +5,7 @@ gfo_library(cli
   command_line.cpp
   compare_builds_command.cpp
   export_commands.cpp
+  interrupt_scope.cpp
   problem_commands.cpp
   report_commands.cpp
   solver_commands.cpp

@@ -1,18 +1,16 @@
 // gfobench run: runs a campaign file, or the built-in default campaign, into out/<name>.
-#include <signal.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <utility>
 
 #include <gfo/campaign/analysis.hpp>
 #include <gfo/campaign/campaign_file.hpp>
+#include <gfo/campaign/launch.hpp>
 #include <gfo/campaign/machine.hpp>
 #include <gfo/campaign/merge.hpp>
 #include <gfo/campaign/runner.hpp>
@@ -20,9 +18,7 @@
 #include <gfo/common/files.hpp>
 #include <gfo/common/text_table.hpp>
 #include "cli/commands.hpp"
-#if GFO_HAVE_MPI
-#include <gfo/campaign/mpi_runner.hpp>
-#endif
+#include "cli/interrupt_scope.hpp"
 
 namespace gfo::cli {
 
@@ -34,31 +30,6 @@ struct RunArguments {
   std::string out_dir;  // empty: out/<campaign name>
   bool print_default = false;
 };
-
-std::atomic<bool> g_interrupted{false};
-// Set once every trial is done: what is left is writing the results.
-std::atomic<bool> g_writing_results{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
-
-extern "C" void on_interrupt(int) {
-  if (g_writing_results.load()) {
-    // The journal holds every trial. The atomic writes block this signal while they run, so
-    // leaving now leaves each result file whole, either the new one or none (or the old one).
-    constexpr char message[] =
-        "\ngfobench: stopped while writing the results; every trial is in the journal: rerun "
-        "the same command to write them\n";
-    const ssize_t ignored = write(STDERR_FILENO, message, sizeof message - 1);
-    (void)ignored;
-    _exit(130);
-  }
-  if (g_interrupted.exchange(true)) {
-    // Second Ctrl-C: leave now. The journal holds every finished trial already.
-    constexpr char message[] = "\ngfobench: stopped; rerun the same command to resume\n";
-    const ssize_t ignored = write(STDERR_FILENO, message, sizeof message - 1);
-    (void)ignored;
-    _exit(130);
-  }
-}
 
 std::string duration_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
@@ -177,19 +148,6 @@ campaign::CampaignSpec read_spec(const RunArguments& arguments) {
                                          : campaign::read_campaign_file(arguments.campaign_file);
 }
 
-#if !GFO_HAVE_MPI
-// The rank and size an MPI launcher gave this process, from its environment (for a gfobench
-// built without MPI, which cannot ask MPI); nullopt when no launcher started it.
-std::optional<std::pair<long, long>> launcher_rank_and_size() {
-  for (const auto& [rank, size] :
-       {std::pair{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"},
-        std::pair{"PMI_RANK", "PMI_SIZE"}, std::pair{"SLURM_PROCID", "SLURM_STEP_NUM_TASKS"}})
-    if (std::getenv(rank) != nullptr && std::getenv(size) != nullptr)
-      return std::pair{std::atol(std::getenv(rank)), std::atol(std::getenv(size))};
-  return std::nullopt;
-}
-#endif
-
 // COCO's summary of a BBOB campaign instead of one table per instance: per solver and
 // dimension, the runtime ECDF at the budget (share of (function, target) pairs solved) and the
 // functions on which some trial reached the final target. False when it is not one.
@@ -233,103 +191,9 @@ bool print_bbob_summary(const campaign::ResultSet& results) {
   return true;
 }
 
-int run(const RunArguments& arguments) {
-#if GFO_HAVE_MPI
-  // Under mpirun or srun: rank 0 owns the output folder, the others run trials it hands out.
-  std::unique_ptr<campaign::mpi::Session> session;
-  if (campaign::mpi::launched_by_mpi()) session = std::make_unique<campaign::mpi::Session>();
-  const bool leader = !session || session->rank() == 0;
-  campaign::CampaignSpec spec;
-  if (session) {
-    std::optional<std::string> error;
-    try {
-      spec = read_spec(arguments);
-    } catch (const std::exception& failure) {
-      error = failure.what();
-    }
-    // Every rank reads the campaign; only rank 0 reports a bad one, and every rank fails.
-    if (const auto first = campaign::mpi::first_error(*session, error)) {
-      if (leader) throw UsageError(*first);
-      throw CLI::RuntimeError(2);
-    }
-  } else {
-    spec = read_spec(arguments);
-  }
-#else
-  if (const auto launcher = launcher_rank_and_size(); launcher && launcher->second > 1) {
-    if (launcher->first != 0) throw CLI::RuntimeError(2);
-    throw UsageError(
-        "this gfobench was built without MPI, so its " + std::to_string(launcher->second) +
-        " ranks cannot share one campaign; run it without mpirun/srun, or build it where "
-        "MPI is found (libopenmpi-dev; CMake option GFO_WITH_MPI)");
-  }
-  const bool leader = true;
-  const campaign::CampaignSpec spec = read_spec(arguments);
-#endif
-  if (arguments.print_default) {
-    if (!arguments.campaign_file.empty())
-      throw UsageError("--print-default takes no campaign file (it prints the built-in one)");
-    if (leader) std::cout << campaign::to_toml(spec);
-    return 0;
-  }
-  campaign::RunnerOptions options;
-  options.out_dir = arguments.out_dir.empty() ? std::filesystem::path("out") / spec.name
-                                              : std::filesystem::path(arguments.out_dir);
-  options.jobs = arguments.jobs;
-  ProgressPrinter printer;
-  if (leader) {
-    options.progress = [&printer](const campaign::ProgressUpdate& update) {
-      printer(update);
-      if (update.done == update.total) g_writing_results = true;
-    };
-    options.warning = [&printer](const std::string& warning) {
-      printer.finish();
-      std::cerr << "gfobench: warning: " << warning << '\n';
-    };
-  }
-  options.stop = &g_interrupted;
-
-  if (leader)
-    std::cerr << "gfobench: campaign '" << spec.name << "' (" << spec.file
-              << "): " << spec.trial_count() << " trials into " << options.out_dir.string()
-#if GFO_HAVE_MPI
-              << (session ? " on " + std::to_string(session->size()) + " MPI ranks" : "")
-#endif
-              << "\n";
-  g_interrupted = false;
-  g_writing_results = false;
-  struct sigaction action {};
-  action.sa_handler = on_interrupt;
-  sigemptyset(&action.sa_mask);
-  struct sigaction previous_int {
-  }, previous_term{};
-  sigaction(SIGINT, &action, &previous_int);
-  sigaction(SIGTERM, &action, &previous_term);
-  campaign::CampaignRun outcome;
-  const auto restore = [&] {
-    sigaction(SIGINT, &previous_int, nullptr);
-    sigaction(SIGTERM, &previous_term, nullptr);
-    g_writing_results = false;
-  };
-  try {
-#if GFO_HAVE_MPI
-    if (session)
-      outcome = campaign::mpi::run_campaign_mpi(*session, spec, options);
-    else
-#endif
-      outcome = campaign::run_campaign(spec, options);
-#if GFO_HAVE_MPI
-  } catch (const campaign::mpi::FailedElsewhere&) {
-    restore();
-    throw CLI::RuntimeError(2);  // rank 0 reports the error
-#endif
-  } catch (...) {
-    restore();
-    printer.finish();
-    throw;
-  }
-  restore();
-  if (!leader) return outcome.complete ? 0 : 130;
+// What the reporting process says once the campaign ran or stopped; the exit status.
+int report_run(const campaign::CampaignRun& outcome, const std::filesystem::path& out_dir,
+               ProgressPrinter& printer) {
   if (!outcome.complete) {
     printer.finish();
     std::cerr << "gfobench: interrupted: " << outcome.results.trials.size() << " of "
@@ -341,9 +205,54 @@ int run(const RunArguments& arguments) {
     std::cerr << "gfobench: resumed " << outcome.resumed << " trials from "
               << outcome.journal.string() << "\n";
   if (!print_bbob_summary(outcome.results)) print_summary(campaign::summarize(outcome.results));
-  std::cout << "\nwritten: " << (options.out_dir / "results.json").string() << ", "
-            << (options.out_dir / "summary.csv").string() << "\n";
+  std::cout << "\nwritten: " << (out_dir / "results.json").string() << ", "
+            << (out_dir / "summary.csv").string() << "\n";
   return 0;
+}
+
+int run(const RunArguments& arguments) {
+  campaign::Job job;
+  const campaign::CampaignSpec spec = job.read([&arguments] {
+    campaign::CampaignSpec read = read_spec(arguments);
+    if (arguments.print_default && !arguments.campaign_file.empty())
+      throw UsageError("--print-default takes no campaign file (it prints the built-in one)");
+    return read;
+  });
+  if (arguments.print_default) {
+    if (job.reporting()) std::cout << campaign::to_toml(spec);
+    return 0;
+  }
+  campaign::RunnerOptions options;
+  options.out_dir = arguments.out_dir.empty() ? std::filesystem::path("out") / spec.name
+                                              : std::filesystem::path(arguments.out_dir);
+  options.jobs = arguments.jobs;
+  ProgressPrinter printer;
+  if (job.reporting())
+    std::cerr << "gfobench: campaign '" << spec.name << "' (" << spec.file
+              << "): " << spec.trial_count() << " trials into " << options.out_dir.string()
+              << (job.under_mpi() ? " on " + std::to_string(job.ranks()) + " MPI ranks" : "")
+              << "\n";
+  campaign::CampaignRun outcome;
+  {
+    const InterruptScope interrupts;
+    options.progress = [&printer, &interrupts](const campaign::ProgressUpdate& update) {
+      printer(update);
+      if (update.done == update.total) interrupts.writing_results();
+    };
+    options.warning = [&printer](const std::string& warning) {
+      printer.finish();
+      std::cerr << "gfobench: warning: " << warning << '\n';
+    };
+    options.stop = interrupts.stop();
+    try {
+      outcome = campaign::launch(job, spec, options);
+    } catch (...) {
+      printer.finish();
+      throw;
+    }
+  }
+  if (!job.reporting()) return outcome.complete ? 0 : 130;
+  return report_run(outcome, options.out_dir, printer);
 }
 
 struct MergeArguments {
@@ -401,7 +310,12 @@ void add_campaign_commands(CLI::App& app) {
   command->add_flag("--print-default", arguments->print_default,
                     "print the built-in default campaign as a campaign file and exit");
   command->callback([arguments] {
-    const int status = run(*arguments);
+    int status = 0;
+    try {
+      status = run(*arguments);
+    } catch (const campaign::FailedElsewhere&) {
+      throw CLI::RuntimeError(2);  // rank 0 reports the error
+    }
     if (status != 0) {
       std::cout.flush();
       std::exit(status);

@@ -64,6 +64,7 @@ gfo_test(test_campaign
   campaign/journal_test.cpp
   campaign/merge_test.cpp
   campaign/footprint_test.cpp
+  campaign/launch_test.cpp
   campaign/conditions_test.cpp)
 target_link_libraries(test_campaign PRIVATE gfobench::campaign)
 target_compile_definitions(test_campaign PRIVATE GFOBENCH_BINARY="$<TARGET_FILE:gfobench>"
@@ -90,7 +91,8 @@ if(TARGET campaign_benchmark)
   add_test(NAME campaign_benchmark_smoke COMMAND campaign_benchmark --benchmark_min_time=0.001)
 endif()
 # The gfobench program run as a user runs it: messages and exit statuses.
-gfo_test(test_cli cli/command_line_test.cpp)
+gfo_test(test_cli cli/command_line_test.cpp cli/interrupt_scope_test.cpp)
+target_link_libraries(test_cli PRIVATE gfobench::cli)
 target_compile_definitions(test_cli PRIVATE GFOBENCH_BINARY="$<TARGET_FILE:gfobench>")
 add_dependencies(test_cli gfobench)
 gfo_test(test_report_gnuplot report/gnuplot_test.cpp)

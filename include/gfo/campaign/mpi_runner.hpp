@@ -28,9 +28,9 @@
 #pragma once
 
 #include <optional>
-#include <stdexcept>
 #include <string>
 
+#include <gfo/campaign/launch.hpp>
 #include <gfo/campaign/runner.hpp>
 
 namespace gfo::campaign::mpi {
@@ -55,9 +55,7 @@ class Session {
 };
 
 // Thrown on ranks other than 0 when the campaign failed; rank 0 reports why.
-struct FailedElsewhere : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using campaign::FailedElsewhere;
 
 // Collective: on every rank, the error of the lowest rank whose `error` is set (prefixed with
 // that rank and its host when it is not rank 0), or nullopt when no rank has one.
