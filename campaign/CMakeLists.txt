@@ -13,10 +13,13 @@ gfo_library(campaign
   runner.cpp
   statistics.cpp
   summary.cpp
+  to_toml.cpp
+  toml_reader.cpp
 )
 target_link_libraries(gfo_campaign PUBLIC gfo_problems gfo_solvers nlohmann_json::nlohmann_json
   tomlplusplus::tomlplusplus Threads::Threads ${CMAKE_DL_LIBS})
 target_link_libraries(gfo_campaign PRIVATE Eigen3::Eigen CLI11::CLI11)
+target_include_directories(gfo_campaign PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # The MPI runner, only where MPI is found (GFO_MPI, top-level CMakeLists.txt).
 if(GFO_MPI)
   target_sources(gfo_campaign PRIVATE mpi_runner.cpp)

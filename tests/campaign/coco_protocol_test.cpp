@@ -128,6 +128,45 @@ relative_targets = [1, 0.5]
   EXPECT_EQ(identity_json(parse_campaign(to_toml(relative), "r2.toml")), identity_json(relative));
 }
 
+// A merge of COCO's splits at budgets per dimension of their own, written as a campaign file.
+TEST(CocoProtocol, BudgetsByDimensionGiveEachDimensionItsBudget) {
+  const std::string head = "repetitions = 1\nsolvers = [\"mc\"]\n";
+  const CampaignSpec spec = parse_campaign(head + R"(budget_by_dimension = { 2 = 200, 5 = 150 }
+targets = "bbob"
+[suite]
+name = "bbob"
+functions = [1]
+dimensions = [2, 5]
+instances = [1]
+)",
+                                           "by.toml");
+  EXPECT_EQ(spec.budget_by_dimension, (std::map<std::size_t, std::uint64_t>{{2, 200}, {5, 150}}));
+  EXPECT_FALSE(spec.budget_per_dimension);
+  EXPECT_EQ(spec.budget, 200u);  // the largest trial's
+  EXPECT_EQ(trial_budget(spec, 5), 150u);
+  const std::string written = to_toml(spec);
+  EXPECT_NE(written.find("budget_by_dimension = { 2 = 200, 5 = 150 }"), std::string::npos)
+      << written;
+  EXPECT_EQ(identity_json(parse_campaign(written, "again.toml")), identity_json(spec)) << written;
+  EXPECT_EQ(to_toml(parse_campaign(written, "again.toml")), written);
+
+  const std::string problems = "problems = [\"bbob-f1-2\", \"bbob-f1-3\"]\n";
+  EXPECT_REFUSED(head + problems + "budget = 1\nbudget_by_dimension = { 2 = 1 }\n", 5,
+                 "both 'budget' and 'budget_by_dimension' are given; expected one of them");
+  EXPECT_REFUSED(head + problems + "budget_per_dimension = 1\nbudget_by_dimension = { 2 = 1 }\n", 5,
+                 "both 'budget_per_dimension' and 'budget_by_dimension' are given");
+  EXPECT_REFUSED(head + problems + "budget_by_dimension = { 2 = 10 }\n", 4,
+                 "'budget_by_dimension' has no budget for 3-D problems such as 'bbob-f1-3'");
+  EXPECT_REFUSED(head + problems + "budget_by_dimension = { 2 = 10, 03 = 10 }\n", 4,
+                 "'budget_by_dimension' has the key '03'; expected dimensions");
+  EXPECT_REFUSED(head + problems + "budget_by_dimension = { 2 = 10, 3 = 0 }\n", 4,
+                 "'budget_by_dimension.3' is 0; expected a whole number of evaluations > 0");
+  EXPECT_REFUSED(head + problems + "budget_by_dimension = 10\n", 4,
+                 "'budget_by_dimension' is an integer (10); expected a table of trial budgets");
+  EXPECT_REFUSED(head + problems + "budget_by_dimension = {}\n", 4,
+                 "'budget_by_dimension' is an empty table");
+}
+
 TEST(CocoProtocol, CampaignsWithoutItKeepTheirIdentity) {
   // A campaign that uses none of the new keys writes none of them: old journals still resume.
   const nlohmann::json json = identity_json(default_campaign());

@@ -103,6 +103,11 @@ TEST(Merge, PartsWithBudgetsPerDimensionOfTheirOwnKeepEachDimensionsBudget) {
             identity_json(merged.campaign));
   EXPECT_EQ(identity_json(merge_results({{"merged", merged}, {"high", high}}).campaign),
             identity_json(merged.campaign));
+  // As a campaign file and back: the same campaign, each dimension at its budget.
+  const std::string file = to_toml(merged.campaign);
+  EXPECT_NE(file.find("budget_by_dimension = { 2 = 200, 3 = 120 }"), std::string::npos) << file;
+  EXPECT_EQ(identity_json(parse_campaign(file, "merged.toml")), identity_json(merged.campaign))
+      << file;
 
   const ResultSet other = run_text(with_budget("3", 50));
   const std::string message = message_of({{"high", high}, {"other", other}});

@@ -20,6 +20,9 @@
 //
 // COCO's protocol (see the README's BBOB section):
 //   budget_per_dimension = 1000       # instead of budget: 1000 * D evaluations per trial
+//   # budget_by_dimension = { 2 = 2000, 20 = 400000 }  # or each dimension's trial budget (as a
+//                                     # merge of parts at budgets per dimension of their own
+//                                     # has them); one for every dimension of the problems
 //   [suite]                           # instead of problems: every (function, D, instance)
 //   name = "bbob"                     # the one suite known: COCO's 24 noiseless functions
 //   functions = [1, 2, 15]            # default 1..24
@@ -32,8 +35,8 @@
 // Relative targets need every problem's best known value (f_opt); the campaign records the
 // distances (target_precisions) and, per problem, the absolute targets f_opt + distance, which
 // are what a trial's best value is compared with. A suite's problems are ordered by dimension,
-// then function, then instance, and named "bbob-fF-D:instance=K". With budget_per_dimension,
-// `budget` in results.json is the largest trial's budget.
+// then function, then instance, and named "bbob-fF-D:instance=K". With budget_per_dimension or
+// budget_by_dimension, `budget` in results.json is the largest trial's budget.
 //
 // Contract: read_campaign_file and parse_campaign check everything a trial would need (each
 // problem and solver is built once) and throw CampaignFileError, whose message is
