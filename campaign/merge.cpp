@@ -127,161 +127,68 @@ nlohmann::json host_of_machine(const nlohmann::json& machine) {
   return host;
 }
 
-}  // namespace
+using Sets = std::vector<std::reference_wrapper<const NamedResults>>;
 
-ResultSet merge_results(const std::vector<NamedResults>& given) {
-  if (given.empty()) throw std::invalid_argument("merge: no result sets given");
-  // The parts in a fixed order whatever the order given: by campaign name, then source, each in
-  // natural order, so that a campaign split in order into part1, part2, ... merges to the order
-  // of one run of the whole.
-  std::vector<std::reference_wrapper<const NamedResults>> sets(given.begin(), given.end());
+// The parts in a fixed order whatever the order given: by campaign name, then source, each in
+// natural order, so that a campaign split in order into part1, part2, ... merges to the order
+// of one run of the whole.
+Sets in_merge_order(const std::vector<NamedResults>& given) {
+  Sets sets(given.begin(), given.end());
   std::stable_sort(sets.begin(), sets.end(), [](const NamedResults& a, const NamedResults& b) {
     if (a.results.campaign.name != b.results.campaign.name)
       return natural_less(a.results.campaign.name, b.results.campaign.name);
     return natural_less(a.source, b.source);
   });
-  const NamedResults& first = sets.front();
-  ResultSet merged;
-  merged.machine = first.results.machine;
-  merged.campaign = first.results.campaign;
-  CampaignSpec& campaign = merged.campaign;
-  campaign.problems.clear();
-  campaign.solvers.clear();
-  campaign.repetitions.clear();
-  campaign.targets.clear();
-  campaign.file = "merged:";
+  return sets;
+}
 
-  std::map<std::string, std::string> target_source, solver_source;
-  // Under budgets per dimension: each dimension's trial budget and the set that gave it.
-  std::map<std::size_t, std::pair<std::uint64_t, std::string>> dimension_budgets;
-  bool one_budget_per_dimension = true;
-  std::map<TrialCoordinates, std::pair<const Trial*, const std::string*>> trials;
+std::invalid_argument not_one_experiment(const std::string& source, const std::string& what,
+                                         const nlohmann::json& theirs, const nlohmann::json& ours,
+                                         const std::string& their_source) {
+  return std::invalid_argument("cannot merge " + source + " with " + their_source + ": " + what +
+                               " differs (" + short_text(ours) + " against " + short_text(theirs) +
+                               "); they are not one experiment");
+}
+
+nlohmann::json fingerprint(const ResultSet& set) {
+  return set.machine.is_object() ? set.machine.value("executable_fingerprint", nlohmann::json())
+                                 : nlohmann::json();
+}
+
+// Refuses a part that is not the first's experiment or that another build wrote.
+void check_same_experiment(const NamedResults& part, const NamedResults& first) {
   const nlohmann::json reference = experiment(first.results.campaign);
-  const auto fingerprint = [](const ResultSet& set) {
-    return set.machine.is_object() ? set.machine.value("executable_fingerprint", nlohmann::json())
-                                   : nlohmann::json();
-  };
-  // Each set's conditions blocks follow those of the sets before it, renumbered, and its
-  // trials' blocks with them.
-  std::map<const std::string*, std::size_t> block_offset;
-  std::size_t next_block = 0;
-  for (const NamedResults& part : sets) {
-    // Named references, not a structured binding: the lambdas below capture them.
-    const std::string& source = part.source;
-    const ResultSet& results = part.results;
-    block_offset[&source] = next_block;
-    for (ConditionsBlock block : results.conditions.blocks) {
-      block.index += next_block;
-      merged.conditions.blocks.push_back(block);
-    }
-    if (!results.conditions.empty()) next_block += results.conditions.blocks.back().index + 1;
-    const CampaignSpec& spec = results.campaign;
-    campaign.file += " " + source;
-    const auto mismatch = [&](const std::string& what, const nlohmann::json& theirs,
-                              const nlohmann::json& ours, const std::string& their_source) {
-      return std::invalid_argument("cannot merge " + source + " with " + their_source + ": " +
-                                   what + " differs (" + short_text(ours) + " against " +
-                                   short_text(theirs) + "); they are not one experiment");
-    };
-    const nlohmann::json mine = experiment(spec);
-    for (const auto& [key, value] : reference.items())
-      if (!mine.contains(key) || mine.at(key) != value)
-        throw mismatch("campaign field '" + key + "'", value,
-                       mine.contains(key) ? mine.at(key) : nlohmann::json(), first.source);
-    for (const auto& [key, value] : mine.items())
-      if (!reference.contains(key))
-        throw mismatch("campaign field '" + key + "'", nullptr, value, first.source);
-    const auto build = fingerprint(results), first_build = fingerprint(first.results);
-    if (build.is_string() && first_build.is_string()) {
-      if (build != first_build)
-        throw mismatch("the build (machine.executable_fingerprint)", first_build, build,
-                       first.source);
-    } else {
-      for (const char* field : kBuildFields)
-        if (machine_field(results, field) != machine_field(first.results, field))
-          throw mismatch(std::string("the build (machine.") + field + ")",
-                         machine_field(first.results, field), machine_field(results, field),
-                         first.source);
-    }
-
-    if (spec.budget_per_dimension || !spec.budget_by_dimension.empty()) {
-      one_budget_per_dimension =
-          one_budget_per_dimension && spec.budget_by_dimension.empty() &&
-          spec.budget_per_dimension == first.results.campaign.budget_per_dimension;
-      for (const auto& problem : spec.problems) {
-        const auto dimension = dimension_of(problem);
-        if (!dimension)
-          throw std::invalid_argument("cannot merge " + source + ": the dimension of '" + problem +
-                                      "' is unknown to this build, so its budget cannot be "
-                                      "checked against the other sets'");
-        const std::uint64_t budget = trial_budget(spec, *dimension);
-        const auto [known, added] = dimension_budgets.try_emplace(*dimension, budget, source);
-        if (!added && known->second.first != budget)
-          throw mismatch("the budget of " + std::to_string(*dimension) + "-D trials",
-                         known->second.first, budget, known->second.second);
-      }
-    }
-    for (const auto& problem : spec.problems)
-      if (std::find(campaign.problems.begin(), campaign.problems.end(), problem) ==
-          campaign.problems.end())
-        campaign.problems.push_back(problem);
-    for (const auto& [problem, values] : spec.targets) {
-      const auto known = campaign.targets.find(problem);
-      if (known == campaign.targets.end()) {
-        campaign.targets[problem] = values;
-        target_source[problem] = source;
-      } else if (known->second != values) {
-        throw mismatch("the targets of " + problem, known->second, values, target_source[problem]);
-      }
-    }
-    for (const auto& entry : spec.solvers) {
-      const auto known = std::find_if(campaign.solvers.begin(), campaign.solvers.end(),
-                                      [&](const SolverEntry& e) { return e.label == entry.label; });
-      if (known == campaign.solvers.end()) {
-        campaign.solvers.push_back(entry);
-        solver_source[entry.label] = source;
-        continue;
-      }
-      const nlohmann::json theirs = {{"id", known->id}, {"options", known->options}};
-      const nlohmann::json ours = {{"id", entry.id}, {"options", entry.options}};
-      if (theirs != ours)
-        throw mismatch("solver '" + entry.label + "'", theirs, ours, solver_source[entry.label]);
-    }
-    for (const auto repetition : spec.repetitions)
-      if (std::find(campaign.repetitions.begin(), campaign.repetitions.end(), repetition) ==
-          campaign.repetitions.end())
-        campaign.repetitions.push_back(repetition);
-
-    for (const auto& trial : results.trials) {
-      const TrialCoordinates key{trial.problem(), trial.label, trial.repetition};
-      const auto [known, inserted] = trials.try_emplace(key, &trial, &source);
-      if (inserted) continue;
-      if (const auto field = first_difference(*known->second.first, trial))
-        throw std::invalid_argument("cannot merge " + source + " with " + *known->second.second +
-                                    ": trial " + trial_name(key) + " differs in '" + *field +
-                                    "' (the same trial must give the same result; were they "
-                                    "run by the same build?)");
-    }
-    std::vector<nlohmann::json> hosts = results.machines;
-    if (hosts.empty() && !host_of_machine(results.machine).empty())
-      hosts.push_back(host_of_machine(results.machine));
-    for (const auto& machine : hosts)
-      if (std::find(merged.machines.begin(), merged.machines.end(), machine) ==
-          merged.machines.end())
-        merged.machines.push_back(machine);
+  const nlohmann::json mine = experiment(part.results.campaign);
+  for (const auto& [key, value] : reference.items())
+    if (!mine.contains(key) || mine.at(key) != value)
+      throw not_one_experiment(part.source, "campaign field '" + key + "'", value,
+                               mine.contains(key) ? mine.at(key) : nlohmann::json(), first.source);
+  for (const auto& [key, value] : mine.items())
+    if (!reference.contains(key))
+      throw not_one_experiment(part.source, "campaign field '" + key + "'", nullptr, value,
+                               first.source);
+  const auto build = fingerprint(part.results), first_build = fingerprint(first.results);
+  if (build.is_string() && first_build.is_string()) {
+    if (build != first_build)
+      throw not_one_experiment(part.source, "the build (machine.executable_fingerprint)",
+                               first_build, build, first.source);
+    return;
   }
+  for (const char* field : kBuildFields)
+    if (machine_field(part.results, field) != machine_field(first.results, field))
+      throw not_one_experiment(part.source, std::string("the build (machine.") + field + ")",
+                               machine_field(first.results, field),
+                               machine_field(part.results, field), first.source);
+}
 
-  // A suite split into parts is the suite of the union, when the parts cover it all; the
-  // problems then take the suite's order (dimension, function, instance), as in a whole run.
-  campaign.suite.reset();
-  bool all_suites = true;
+// A suite split into parts is the suite of the union, when every part is of one suite and the
+// parts cover it all; nullopt otherwise.
+std::optional<SuiteSpec> suite_of_parts(const Sets& sets,
+                                        const std::vector<std::string>& problems) {
   SuiteSpec suite;
   for (const NamedResults& set : sets) {
     const auto& part = set.results.campaign.suite;
-    if (!part || (!suite.name.empty() && part->name != suite.name)) {
-      all_suites = false;
-      break;
-    }
+    if (!part || (!suite.name.empty() && part->name != suite.name)) return std::nullopt;
     suite.name = part->name;
     auto join = [](auto& into, const auto& from) {
       into.insert(into.end(), from.begin(), from.end());
@@ -292,42 +199,174 @@ ResultSet merge_results(const std::vector<NamedResults>& given) {
     join(suite.dimensions, part->dimensions);
     join(suite.instances, part->instances);
   }
-  if (all_suites) {
-    auto ids = suite.problem_ids();
-    auto sorted_ids = ids, sorted_problems = campaign.problems;
-    std::sort(sorted_ids.begin(), sorted_ids.end());
-    std::sort(sorted_problems.begin(), sorted_problems.end());
-    if (sorted_ids == sorted_problems) {
-      campaign.problems = std::move(ids);
-      campaign.suite = std::move(suite);
-    }
-  }
-  for (const NamedResults& set : sets)
-    campaign.budget = std::max(campaign.budget, set.results.campaign.budget);
-  if (!one_budget_per_dimension) {  // parts with budgets per dimension of their own
-    campaign.budget_per_dimension.reset();
-    campaign.budget_by_dimension.clear();
-    for (const auto& [dimension, budget] : dimension_budgets)
-      campaign.budget_by_dimension[dimension] = budget.first;
+  auto sorted_ids = suite.problem_ids(), sorted_problems = problems;
+  std::sort(sorted_ids.begin(), sorted_ids.end());
+  std::sort(sorted_problems.begin(), sorted_problems.end());
+  if (sorted_ids != sorted_problems) return std::nullopt;
+  return suite;
+}
+
+// The merge of the parts, added one by one in merge order, the first among them.
+class Merge {
+ public:
+  explicit Merge(const NamedResults& first) : first_(first) {
+    merged_.machine = first.results.machine;
+    merged_.campaign = first.results.campaign;
+    CampaignSpec& campaign = merged_.campaign;
+    campaign.problems.clear();
+    campaign.solvers.clear();
+    campaign.repetitions.clear();
+    campaign.targets.clear();
+    campaign.file = "merged:";
   }
 
-  std::vector<std::string> missing;
-  std::size_t missing_count = 0;
-  for (std::size_t i = 0; i < campaign.trial_count(); ++i) {
-    const TrialKey key = trial_key(campaign, i);
-    const TrialCoordinates coordinates{campaign.problems[key.problem_index],
-                                       campaign.solvers[key.solver_index].label,
-                                       campaign.repetitions[key.repetition_index]};
-    const auto found = trials.find(coordinates);
-    if (found == trials.end()) {
-      ++missing_count;
-      if (missing.size() < 3) missing.push_back(trial_name(coordinates));
-      continue;
-    }
-    merged.trials.push_back(*found->second.first);
-    if (auto& block = merged.trials.back().block) *block += block_offset.at(found->second.second);
+  void add(const NamedResults& part) {
+    add_conditions(part);
+    merged_.campaign.file += " " + part.source;
+    check_same_experiment(part, first_);
+    add_dimension_budgets(part);
+    add_coordinates(part);
+    add_trials(part);
+    add_hosts(part.results);
   }
-  if (missing_count != 0) {
+
+  ResultSet finish(const Sets& sets) {
+    CampaignSpec& campaign = merged_.campaign;
+    // The problems take the suite's order (dimension, function, instance), as in a whole run.
+    campaign.suite = suite_of_parts(sets, campaign.problems);
+    if (campaign.suite) campaign.problems = campaign.suite->problem_ids();
+    for (const NamedResults& set : sets)
+      campaign.budget = std::max(campaign.budget, set.results.campaign.budget);
+    if (!one_budget_per_dimension_) {  // parts with budgets per dimension of their own
+      campaign.budget_per_dimension.reset();
+      campaign.budget_by_dimension.clear();
+      for (const auto& [dimension, budget] : dimension_budgets_)
+        campaign.budget_by_dimension[dimension] = budget.first;
+    }
+    take_trials_in_order();
+    return std::move(merged_);
+  }
+
+ private:
+  // Each part's conditions blocks follow those of the parts before it, renumbered, and its
+  // trials' blocks with them.
+  void add_conditions(const NamedResults& part) {
+    const Conditions& conditions = part.results.conditions;
+    block_offset_[&part.source] = next_block_;
+    for (ConditionsBlock block : conditions.blocks) {
+      block.index += next_block_;
+      merged_.conditions.blocks.push_back(block);
+    }
+    if (!conditions.empty()) next_block_ += conditions.blocks.back().index + 1;
+  }
+
+  // Under budgets per dimension: each dimension's trial budget, the same in every part.
+  void add_dimension_budgets(const NamedResults& part) {
+    const CampaignSpec& spec = part.results.campaign;
+    if (!spec.budget_per_dimension && spec.budget_by_dimension.empty()) return;
+    one_budget_per_dimension_ =
+        one_budget_per_dimension_ && spec.budget_by_dimension.empty() &&
+        spec.budget_per_dimension == first_.results.campaign.budget_per_dimension;
+    for (const auto& problem : spec.problems) {
+      const auto dimension = dimension_of(problem);
+      if (!dimension)
+        throw std::invalid_argument("cannot merge " + part.source + ": the dimension of '" +
+                                    problem +
+                                    "' is unknown to this build, so its budget cannot be "
+                                    "checked against the other sets'");
+      const std::uint64_t budget = trial_budget(spec, *dimension);
+      const auto [known, added] = dimension_budgets_.try_emplace(*dimension, budget, part.source);
+      if (!added && known->second.first != budget)
+        throw not_one_experiment(part.source,
+                                 "the budget of " + std::to_string(*dimension) + "-D trials",
+                                 known->second.first, budget, known->second.second);
+    }
+  }
+
+  // The part's problems, targets, solvers and repetitions, each new one in the order it comes.
+  void add_coordinates(const NamedResults& part) {
+    const CampaignSpec& spec = part.results.campaign;
+    CampaignSpec& campaign = merged_.campaign;
+    for (const auto& problem : spec.problems)
+      if (std::find(campaign.problems.begin(), campaign.problems.end(), problem) ==
+          campaign.problems.end())
+        campaign.problems.push_back(problem);
+    for (const auto& [problem, values] : spec.targets) {
+      const auto known = campaign.targets.find(problem);
+      if (known == campaign.targets.end()) {
+        campaign.targets[problem] = values;
+        target_source_[problem] = part.source;
+      } else if (known->second != values) {
+        throw not_one_experiment(part.source, "the targets of " + problem, known->second, values,
+                                 target_source_[problem]);
+      }
+    }
+    for (const auto& entry : spec.solvers) {
+      const auto known = std::find_if(campaign.solvers.begin(), campaign.solvers.end(),
+                                      [&](const SolverEntry& e) { return e.label == entry.label; });
+      if (known == campaign.solvers.end()) {
+        campaign.solvers.push_back(entry);
+        solver_source_[entry.label] = part.source;
+        continue;
+      }
+      const nlohmann::json theirs = {{"id", known->id}, {"options", known->options}};
+      const nlohmann::json ours = {{"id", entry.id}, {"options", entry.options}};
+      if (theirs != ours)
+        throw not_one_experiment(part.source, "solver '" + entry.label + "'", theirs, ours,
+                                 solver_source_[entry.label]);
+    }
+    for (const auto repetition : spec.repetitions)
+      if (std::find(campaign.repetitions.begin(), campaign.repetitions.end(), repetition) ==
+          campaign.repetitions.end())
+        campaign.repetitions.push_back(repetition);
+  }
+
+  // Each trial once: a trial in an earlier part too must be the same there.
+  void add_trials(const NamedResults& part) {
+    for (const auto& trial : part.results.trials) {
+      const TrialCoordinates key{trial.problem(), trial.label, trial.repetition};
+      const auto [known, inserted] = trials_.try_emplace(key, &trial, &part.source);
+      if (inserted) continue;
+      if (const auto field = first_difference(*known->second.first, trial))
+        throw std::invalid_argument("cannot merge " + part.source + " with " +
+                                    *known->second.second + ": trial " + trial_name(key) +
+                                    " differs in '" + *field +
+                                    "' (the same trial must give the same result; were they "
+                                    "run by the same build?)");
+    }
+  }
+
+  void add_hosts(const ResultSet& results) {
+    std::vector<nlohmann::json> hosts = results.machines;
+    if (hosts.empty() && !host_of_machine(results.machine).empty())
+      hosts.push_back(host_of_machine(results.machine));
+    for (const auto& machine : hosts)
+      if (std::find(merged_.machines.begin(), merged_.machines.end(), machine) ==
+          merged_.machines.end())
+        merged_.machines.push_back(machine);
+  }
+
+  // The merged campaign's trials in its fixed order; refused when some are in no part.
+  void take_trials_in_order() {
+    const CampaignSpec& campaign = merged_.campaign;
+    std::vector<std::string> missing;
+    std::size_t missing_count = 0;
+    for (std::size_t i = 0; i < campaign.trial_count(); ++i) {
+      const TrialKey key = trial_key(campaign, i);
+      const TrialCoordinates coordinates{campaign.problems[key.problem_index],
+                                         campaign.solvers[key.solver_index].label,
+                                         campaign.repetitions[key.repetition_index]};
+      const auto found = trials_.find(coordinates);
+      if (found == trials_.end()) {
+        ++missing_count;
+        if (missing.size() < 3) missing.push_back(trial_name(coordinates));
+        continue;
+      }
+      merged_.trials.push_back(*found->second.first);
+      if (auto& block = merged_.trials.back().block)
+        *block += block_offset_.at(found->second.second);
+    }
+    if (missing_count == 0) return;
     std::string list;
     for (const auto& name : missing)
       list += (list.empty() ? "" : "; ") + name;
@@ -338,7 +377,27 @@ ResultSet merge_results(const std::vector<NamedResults>& given) {
         std::to_string(missing_count) + " trials, such as " + list +
         "; merge sets that together hold every problem x solver x repetition");
   }
-  return merged;
+
+  const NamedResults& first_;
+  ResultSet merged_;
+  std::map<std::string, std::string> target_source_, solver_source_;
+  // Under budgets per dimension: each dimension's trial budget and the set that gave it.
+  std::map<std::size_t, std::pair<std::uint64_t, std::string>> dimension_budgets_;
+  bool one_budget_per_dimension_ = true;
+  std::map<TrialCoordinates, std::pair<const Trial*, const std::string*>> trials_;
+  std::map<const std::string*, std::size_t> block_offset_;
+  std::size_t next_block_ = 0;
+};
+
+}  // namespace
+
+ResultSet merge_results(const std::vector<NamedResults>& given) {
+  if (given.empty()) throw std::invalid_argument("merge: no result sets given");
+  const Sets sets = in_merge_order(given);
+  Merge merge(sets.front());
+  for (const NamedResults& part : sets)
+    merge.add(part);
+  return merge.finish(sets);
 }
 
 }  // namespace gfo::campaign

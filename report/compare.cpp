@@ -436,14 +436,11 @@ int exit_status(const Comparison& comparison) {
   return kCompareNoRegression;
 }
 
-Comparison compare_results(const campaign::ResultSet& base, const campaign::ResultSet& next,
-                           const CompareOptions& options, std::string base_source,
-                           std::string new_source) {
-  options.validate();
-  Comparison c;
-  c.base_source = std::move(base_source);
-  c.new_source = std::move(new_source);
-  c.options = options;
+namespace {
+
+// What holds for the sets as a whole: one budget, their machines and conditions.
+void compare_sets(Comparison& c, const campaign::ResultSet& base, const campaign::ResultSet& next,
+                  const CompareOptions& options) {
   if (base.campaign.budget != next.campaign.budget)
     throw CompareInputError("the budgets differ: " + c.base_source + " ran " +
                             std::to_string(base.campaign.budget) + " evaluations per trial, " +
@@ -463,115 +460,114 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
     c.notes.push_back("BASE (" + c.base_source + "): " + *mixed);
   if (const auto mixed = campaign::mixed_machines_warning(next))
     c.notes.push_back("NEW (" + c.new_source + "): " + *mixed);
+}
 
-  const campaign::Analysis base_analysis = campaign::analyze(base);
-  const campaign::Analysis new_analysis = campaign::analyze(next);
-  const auto base_groups = by_key(base_analysis);
-  const auto new_groups = by_key(new_analysis);
-  for (const auto& [key, group] : base_groups)
-    if (!new_groups.count(key)) c.missing_pairs.push_back(key.first + " / " + key.second);
-  for (const auto& [key, group] : new_groups)
-    if (!base_groups.count(key))
-      c.notes.push_back(key.first + " / " + key.second + ": only in NEW, not compared");
-
-  for (const auto& [key, base_group] : base_groups) {
-    const auto found = new_groups.find(key);
-    if (found == new_groups.end()) continue;
-    const campaign::GroupAnalysis& b = *base_group;
-    const campaign::GroupAnalysis& n = *found->second;
-    PairComparison pair;
-    pair.problem = key.first;
-    pair.solver = key.second;
-    pair.base_trials = b.trials.size();
-    pair.new_trials = n.trials.size();
-    pair.base_solver_id = b.solver_id;
-    pair.new_solver_id = n.solver_id;
-    if (const auto* entry = find_solver(base, key.second)) pair.base_options = entry->options;
-    if (const auto* entry = find_solver(next, key.second)) pair.new_options = entry->options;
-    pair.options_differ =
-        pair.base_solver_id != pair.new_solver_id || pair.base_options != pair.new_options;
-
-    std::map<std::uint64_t, const campaign::Trial*> base_by_seed;
-    for (const auto* trial : b.trials) {
-      base_by_seed[trial->run.seed] = trial;
-      pair.base_failures += failed(trial->run) ? 1 : 0;
-    }
-    for (const auto* trial : n.trials)
-      pair.new_failures += failed(trial->run) ? 1 : 0;
-    for (const auto* trial : n.trials) {
-      const auto match = base_by_seed.find(trial->run.seed);
-      if (match == base_by_seed.end()) continue;
-      if (match->second->run.budget != trial->run.budget)
-        throw CompareInputError("the budgets differ for " + key.first + " / " + key.second +
-                                " seed " + std::to_string(trial->run.seed) + ": " +
-                                std::to_string(match->second->run.budget) + " in " + c.base_source +
-                                ", " + std::to_string(trial->run.budget) + " in " + c.new_source +
-                                "; evaluations are only comparable at one budget");
-      ++pair.matched_trials;
-      if (identical(match->second->run, trial->run)) ++pair.identical_trials;
-      if (!failed(match->second->run) && failed(trial->run))
-        pair.newly_failed_seeds.push_back(trial->run.seed);
-    }
-    pair.failure_regression =
-        !pair.newly_failed_seeds.empty() || pair.new_failures > pair.base_failures;
-
-    // The pair's own conditions: those of the blocks its trials started in.
-    pair.base_conditions = campaign::summarize(base.conditions, blocks_of(b));
-    pair.new_conditions = campaign::summarize(next.conditions, blocks_of(n));
-    if (c.conditions_differences.empty())
-      pair.conditions_differences = conditions_differences(
-          pair.base_conditions, pair.new_conditions, options.time_ratio, ConditionsScope::pair);
-    std::string times_not_comparable;
-    if (!c.times_compared)
-      times_not_comparable = "other machine";
-    else if (!options.compare_times_across_conditions &&
-             !(c.conditions_differences.empty() && pair.conditions_differences.empty()))
-      times_not_comparable = "other conditions";
-    const auto add = [&](std::string name, MeasureKind kind, const campaign::Sample& base_sample,
-                         const campaign::Sample& new_sample) {
-      pair.measures.push_back(
-          measure(std::move(name), kind, base_sample, new_sample, options, times_not_comparable));
-    };
-    add("best_f", MeasureKind::quality, b.best_f, n.best_f);
-    // Targets of this problem known to both sets, in BASE's order.
-    for (const auto& base_target : b.targets) {
-      const double target = base_target.target;
-      const campaign::TargetAnalysis* new_target = n.find_target(target);
-      if (!new_target) {
-        c.notes.push_back(key.first + " / " + key.second + ": target " + format_value(target, 10) +
-                          " only in BASE, not compared");
-        continue;
-      }
-      add("evals_to_" + format_value(target, 10), MeasureKind::quality, base_target.evaluations,
-          new_target->evaluations);
-    }
-    add("wall_seconds", MeasureKind::time, b.wall_seconds, n.wall_seconds);
-    add("cpu_seconds", MeasureKind::time, b.cpu_seconds, n.cpu_seconds);
-    add("objective_seconds", MeasureKind::time, b.objective_seconds, n.objective_seconds);
-    add("solver_seconds", MeasureKind::time, b.solver_seconds, n.solver_seconds);
-    // The machine's speed while the pair ran, NEW over BASE: the median calibrations of the
-    // blocks its trials started in. The speed of this kind of machine changes within a run by
-    // a third and more (measured: a pair 1.45 times slower in one run of an idle machine than in
-    // another, its blocks' calibrations alike), so the pair's own blocks, not the sets'; the
-    // sets' where a pair has none.
-    double speed =
-        pair.new_conditions.calibration_seconds / pair.base_conditions.calibration_seconds;
-    if (!(std::isfinite(speed) && speed > 0))
-      speed = c.new_conditions.calibration_seconds / c.base_conditions.calibration_seconds;
-    for (auto& m : pair.measures)
-      if (m.kind == MeasureKind::time && std::isfinite(speed) && speed > 0)
-        m.normalised_ratio = m.ratio / speed;
-    c.pairs.push_back(std::move(pair));
+// The pair's trials matched by seed: failures, identical trials, seeds that newly fail.
+void match_trials(PairComparison& pair, const Comparison& c, const campaign::GroupAnalysis& b,
+                  const campaign::GroupAnalysis& n) {
+  std::map<std::uint64_t, const campaign::Trial*> base_by_seed;
+  for (const auto* trial : b.trials) {
+    base_by_seed[trial->run.seed] = trial;
+    pair.base_failures += failed(trial->run) ? 1 : 0;
   }
-  if (c.pairs.empty())
-    throw CompareInputError(
-        "the result sets have no (problem, solver) pair in common: " + c.base_source + " has " +
-        std::to_string(base_groups.size()) + " pairs, " + c.new_source + " " +
-        std::to_string(new_groups.size()) + "; compare runs of the same campaign");
+  for (const auto* trial : n.trials)
+    pair.new_failures += failed(trial->run) ? 1 : 0;
+  for (const auto* trial : n.trials) {
+    const auto match = base_by_seed.find(trial->run.seed);
+    if (match == base_by_seed.end()) continue;
+    if (match->second->run.budget != trial->run.budget)
+      throw CompareInputError("the budgets differ for " + pair.problem + " / " + pair.solver +
+                              " seed " + std::to_string(trial->run.seed) + ": " +
+                              std::to_string(match->second->run.budget) + " in " + c.base_source +
+                              ", " + std::to_string(trial->run.budget) + " in " + c.new_source +
+                              "; evaluations are only comparable at one budget");
+    ++pair.matched_trials;
+    if (identical(match->second->run, trial->run)) ++pair.identical_trials;
+    if (!failed(match->second->run) && failed(trial->run))
+      pair.newly_failed_seeds.push_back(trial->run.seed);
+  }
+  pair.failure_regression =
+      !pair.newly_failed_seeds.empty() || pair.new_failures > pair.base_failures;
+}
 
-  // Holm's family: the comparable measures, identical ones included (with p = 1: the family
-  // is fixed before the values are seen). A time across machines is not a hypothesis about
-  // the code, which the machine fields, not the values, decide.
+// The pair's measures, each compared unless its times are not comparable; a target of BASE
+// that NEW lacks is noted in c.notes.
+void add_measures(PairComparison& pair, Comparison& c, const campaign::GroupAnalysis& b,
+                  const campaign::GroupAnalysis& n, const CompareOptions& options) {
+  std::string times_not_comparable;
+  if (!c.times_compared)
+    times_not_comparable = "other machine";
+  else if (!options.compare_times_across_conditions &&
+           !(c.conditions_differences.empty() && pair.conditions_differences.empty()))
+    times_not_comparable = "other conditions";
+  const auto add = [&](std::string name, MeasureKind kind, const campaign::Sample& base_sample,
+                       const campaign::Sample& new_sample) {
+    pair.measures.push_back(
+        measure(std::move(name), kind, base_sample, new_sample, options, times_not_comparable));
+  };
+  add("best_f", MeasureKind::quality, b.best_f, n.best_f);
+  // Targets of this problem known to both sets, in BASE's order.
+  for (const auto& base_target : b.targets) {
+    const double target = base_target.target;
+    const campaign::TargetAnalysis* new_target = n.find_target(target);
+    if (!new_target) {
+      c.notes.push_back(pair.problem + " / " + pair.solver + ": target " +
+                        format_value(target, 10) + " only in BASE, not compared");
+      continue;
+    }
+    add("evals_to_" + format_value(target, 10), MeasureKind::quality, base_target.evaluations,
+        new_target->evaluations);
+  }
+  add("wall_seconds", MeasureKind::time, b.wall_seconds, n.wall_seconds);
+  add("cpu_seconds", MeasureKind::time, b.cpu_seconds, n.cpu_seconds);
+  add("objective_seconds", MeasureKind::time, b.objective_seconds, n.objective_seconds);
+  add("solver_seconds", MeasureKind::time, b.solver_seconds, n.solver_seconds);
+}
+
+// Each time measure's ratio over the machine's speed while the pair ran, NEW over BASE: the
+// median calibrations of the blocks its trials started in. The speed of this kind of machine
+// changes within a run by a third and more (measured: a pair 1.45 times slower in one run of an
+// idle machine than in another, its blocks' calibrations alike), so the pair's own blocks, not
+// the sets'; the sets' where a pair has none.
+void normalise_times(PairComparison& pair, const Comparison& c) {
+  double speed = pair.new_conditions.calibration_seconds / pair.base_conditions.calibration_seconds;
+  if (!(std::isfinite(speed) && speed > 0))
+    speed = c.new_conditions.calibration_seconds / c.base_conditions.calibration_seconds;
+  for (auto& m : pair.measures)
+    if (m.kind == MeasureKind::time && std::isfinite(speed) && speed > 0)
+      m.normalised_ratio = m.ratio / speed;
+}
+
+PairComparison compare_pair(Comparison& c, const PairKey& key, const campaign::GroupAnalysis& b,
+                            const campaign::GroupAnalysis& n, const campaign::ResultSet& base,
+                            const campaign::ResultSet& next, const CompareOptions& options) {
+  PairComparison pair;
+  pair.problem = key.first;
+  pair.solver = key.second;
+  pair.base_trials = b.trials.size();
+  pair.new_trials = n.trials.size();
+  pair.base_solver_id = b.solver_id;
+  pair.new_solver_id = n.solver_id;
+  if (const auto* entry = find_solver(base, key.second)) pair.base_options = entry->options;
+  if (const auto* entry = find_solver(next, key.second)) pair.new_options = entry->options;
+  pair.options_differ =
+      pair.base_solver_id != pair.new_solver_id || pair.base_options != pair.new_options;
+  match_trials(pair, c, b, n);
+  // The pair's own conditions: those of the blocks its trials started in.
+  pair.base_conditions = campaign::summarize(base.conditions, blocks_of(b));
+  pair.new_conditions = campaign::summarize(next.conditions, blocks_of(n));
+  if (c.conditions_differences.empty())
+    pair.conditions_differences = conditions_differences(pair.base_conditions, pair.new_conditions,
+                                                         options.time_ratio, ConditionsScope::pair);
+  add_measures(pair, c, b, n, options);
+  normalise_times(pair, c);
+  return pair;
+}
+
+// Holm's family: the comparable measures, identical ones included (with p = 1: the family
+// is fixed before the values are seen). A time across machines is not a hypothesis about
+// the code, which the machine fields, not the values, decide.
+void decide(Comparison& c, const CompareOptions& options) {
   std::vector<double> p_values;
   for (const auto& pair : c.pairs)
     for (const auto& m : pair.measures)
@@ -593,6 +589,38 @@ Comparison compare_results(const campaign::ResultSet& base, const campaign::Resu
                        (std::isnan(m.normalised_ratio) || m.normalised_ratio > options.time_ratio);
     }
   }
+}
+
+}  // namespace
+
+Comparison compare_results(const campaign::ResultSet& base, const campaign::ResultSet& next,
+                           const CompareOptions& options, std::string base_source,
+                           std::string new_source) {
+  options.validate();
+  Comparison c;
+  c.base_source = std::move(base_source);
+  c.new_source = std::move(new_source);
+  c.options = options;
+  compare_sets(c, base, next, options);
+
+  const campaign::Analysis base_analysis = campaign::analyze(base);
+  const campaign::Analysis new_analysis = campaign::analyze(next);
+  const auto base_groups = by_key(base_analysis);
+  const auto new_groups = by_key(new_analysis);
+  for (const auto& [key, group] : base_groups)
+    if (!new_groups.count(key)) c.missing_pairs.push_back(key.first + " / " + key.second);
+  for (const auto& [key, group] : new_groups)
+    if (!base_groups.count(key))
+      c.notes.push_back(key.first + " / " + key.second + ": only in NEW, not compared");
+  for (const auto& [key, base_group] : base_groups)
+    if (const auto found = new_groups.find(key); found != new_groups.end())
+      c.pairs.push_back(compare_pair(c, key, *base_group, *found->second, base, next, options));
+  if (c.pairs.empty())
+    throw CompareInputError(
+        "the result sets have no (problem, solver) pair in common: " + c.base_source + " has " +
+        std::to_string(base_groups.size()) + " pairs, " + c.new_source + " " +
+        std::to_string(new_groups.size()) + "; compare runs of the same campaign");
+  decide(c, options);
   return c;
 }
 
