@@ -148,7 +148,7 @@ instances = [1]
   EXPECT_NE(written.find("budget_by_dimension = { 2 = 200, 5 = 150 }"), std::string::npos)
       << written;
   EXPECT_EQ(identity_json(parse_campaign(written, "again.toml")), identity_json(spec)) << written;
-  EXPECT_EQ(to_toml(parse_campaign(written, "again.toml")), written);
+  EXPECT_EQ(to_toml(parse_campaign(written, "by.toml")), written);
 
   const std::string problems = "problems = [\"bbob-f1-2\", \"bbob-f1-3\"]\n";
   EXPECT_REFUSED(head + problems + "budget = 1\nbudget_by_dimension = { 2 = 1 }\n", 5,
