@@ -20,7 +20,7 @@ namespace gfo::campaign {
 
 namespace {
 
-// The top level's keys, in the order their suggestions are offered, and what each expects.
+// The top level's keys and what each expects; suggestions equally close come in this order.
 const std::vector<KnownKey> kTopKeys = {
     {"name", "a string"},
     {"budget", kBudgetSetting.expected},

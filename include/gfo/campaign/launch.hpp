@@ -8,7 +8,7 @@
 //   campaign; as the only rank, it runs locally.
 // - Job::read runs `read_spec` on every rank; when it throws on some rank, the error of the lowest
 //   such rank is thrown on rank 0 as LaunchError and as FailedElsewhere on the others, so that
-//   every rank fails and one reports why.
+//   every rank fails and one reports why. Outside MPI, read_spec's exception passes unchanged.
 // - launch runs the campaign with run_campaign (runner.hpp), or under MPI with run_campaign_mpi,
 //   whose errors on ranks other than 0 are FailedElsewhere. Only the reporting process (rank 0,
 //   or the only one) uses options.progress and options.warning.
