@@ -9,6 +9,7 @@ gfo_test(test_campaign
   journal_test.cpp
   merge_test.cpp
   footprint_test.cpp
+  launch_test.cpp
   conditions_test.cpp
   LINK gfobench::campaign)
 target_compile_definitions(test_campaign PRIVATE GFOBENCH_BINARY="$<TARGET_FILE:gfobench>"
