@@ -159,6 +159,10 @@ void PagmoPso::declare(OptionTable<Options>& t) {
       .range(1, 4);
   t.option(&Options::neighb_param, "neighb_param", "neighbourhood size")
       .range(1, kPagmoMaxPopulation);
+  // pagmo's lbest ring links each particle to neighb_param / 2 on each side; with none its
+  // best-neighbour search reads past an empty list (a crash, not an exception).
+  t.check("neighb_param", "at least 2 with neighb_type 2 (lbest: neighb_param / 2 on each side)",
+          [](const Options& o) { return o.neighb_type != 2 || o.neighb_param >= 2; });
 }
 
 void PagmoPso::configure(const Options& o, Settings& s) {

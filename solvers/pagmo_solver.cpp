@@ -69,6 +69,13 @@ std::optional<std::string> PagmoSolver::precheck(std::size_t dimension) const {
   if (population < least)
     return id() + ": population is " + std::to_string(population) + "; pagmo's " + id().substr(6) +
            " needs at least " + std::to_string(least);
+  // pagmo's lbest ring indexes neighb_param / 2 particles on each side modulo the swarm without
+  // wrapping more than once: a wider ring than the swarm reads out of bounds (a crash).
+  if (settings.algorithm == Algorithm::pso && settings.neighb_type == 2 &&
+      settings.neighb_param / 2 > population)
+    return id() + ": population is " + std::to_string(population) + " and neighb_param " +
+           std::to_string(settings.neighb_param) +
+           "; pagmo's lbest ring (neighb_type 2) needs neighb_param / 2 at most the population";
   // Points and values, twice (pagmo copies the population into each evolve), and CMA-ES's
   // and xNES's n x n matrices.
   const double n = static_cast<double>(dimension);

@@ -134,6 +134,30 @@ TEST(PagmoPrecheck, RefusesPopulationsPagmoRejects) {
   EXPECT_THROW(make_solver("pagmo-gaco", {{"population", "10"}}), std::invalid_argument);
 }
 
+// pagmo's lbest ring (src/algorithms/pso.cpp, initialize_topology__lbest) takes neighb_param / 2
+// particles on each side, indexed modulo the swarm by one wrap: no neighbour, or a ring wider
+// than the swarm, reads out of bounds inside pagmo. Both are refused before a run; the
+// narrowest ring on the smallest swarm that pagmo indexes in bounds runs.
+TEST(PagmoPrecheck, RefusesPsoRingsPagmoWouldIndexOutOfBounds) {
+  try {
+    make_solver("pagmo-pso", {{"neighb_param", "1"}});
+    ADD_FAILURE() << "neighb_param 1 with the lbest ring was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("neighb_param"), std::string::npos) << error.what();
+  }
+  EXPECT_NO_THROW(make_solver("pagmo-pso", {{"neighb_param", "1"}, {"neighb_type", "1"}}));
+  const auto one = make_solver("pagmo-pso", {{"population", "1"}});
+  const auto refusal = one->precheck(10);
+  ASSERT_TRUE(refusal.has_value());
+  EXPECT_NE(refusal->find("neighb_param / 2 at most the population"), std::string::npos)
+      << *refusal;
+  EXPECT_TRUE(make_solver("pagmo-pso", {{"population", "3"}, {"neighb_param", "8"}})
+                  ->precheck(10)
+                  .has_value());
+  const RunResult two = run("pagmo-pso", "rastrigin-10", 600, 1, {{"population", "2"}});
+  EXPECT_EQ(two.evaluations, 600u);
+}
+
 TEST(PagmoAdapter, RethrowsWhatTheObjectiveThrowsAndRefusesBadSettings) {
   pagmo_adapter::Problem problem;
   problem.lower = {-1.0, -1.0};
