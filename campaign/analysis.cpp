@@ -76,7 +76,7 @@ GroupAnalysis analyze_group(const CampaignSpec& spec, const std::string& problem
                             const std::string& solver, std::vector<const Trial*> trials) {
   GroupAnalysis group;
   group.problem = problem;
-  group.solver = solver;
+  group.solver_label = solver;
   group.solver_id = trials.front()->solver_id;
   group.trials = std::move(trials);
   const std::size_t n = group.trials.size();
@@ -265,8 +265,8 @@ std::optional<BbobAnalysis> analyze_bbob(const ResultSet& results, const Analysi
     if (!key || group.targets.size() != precisions.size()) continue;
     functions.insert(key->suite->function);
     dimensions.insert(key->dimension);
-    solvers.insert(group.solver);
-    auto& sample = runs[{group.solver, key->suite->function, key->dimension}];
+    solvers.insert(group.solver_label);
+    auto& sample = runs[{group.solver_label, key->suite->function, key->dimension}];
     sample.resize(precisions.size());
     for (std::size_t t = 0; t < precisions.size(); ++t) {
       const TargetAnalysis& target = group.targets[t];

@@ -162,7 +162,7 @@ Trial trial_from_json(const nlohmann::json& json) {
     trial.run = run_result_from_json(json);
     trial.label = json.at("solver").get<std::string>();
     trial.solver_id = json.at("solver_id").get<std::string>();
-    trial.run.solver = trial.solver_id;
+    trial.run.solver_id = trial.solver_id;
     trial.repetition = whole_number<std::uint64_t>(json.at("repetition"), "repetition");
     for (const auto& hit : json.at("evaluations_to_target")) {
       TargetHit parsed;

@@ -35,7 +35,7 @@ std::vector<SummaryRow> summarize(const ResultSet& results, const Analysis& anal
       if (!group) continue;
       SummaryRow row;
       row.problem = problem;
-      row.solver = solver.label;
+      row.solver_label = solver.label;
       row.trials = group->trials.size();
       row.failures = group->failures;
       row.best_f_median = group->best_f.quartiles.median;
@@ -73,7 +73,7 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
   csv += ",wall_seconds_median,objective_share\n";
   std::vector<const TargetSummary*> cells;
   for (const auto& row : rows) {
-    csv += csv_text(row.problem) + "," + csv_text(row.solver) + "," + std::to_string(row.trials) +
+    csv += csv_text(row.problem) + "," + csv_text(row.solver_label) + "," + std::to_string(row.trials) +
            "," + std::to_string(row.failures) + "," + csv_number(row.best_f_median) + "," +
            csv_number(row.best_f_q1) + "," + csv_number(row.best_f_q3);
     // The row's first entry of each target, in its column.

@@ -123,7 +123,7 @@ void print_summary(const std::vector<campaign::SummaryRow>& rows) {
       header.insert(header.end(), {"wall s (median)", "objective share"});
       table = std::make_unique<TextTable>(header);
     }
-    std::vector<std::string> cells = {row.solver,
+    std::vector<std::string> cells = {row.solver_label,
                                       std::to_string(row.trials),
                                       std::to_string(row.failures),
                                       format_significant(row.best_f_median, 6),

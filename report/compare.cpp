@@ -30,7 +30,7 @@ using PairKey = std::pair<std::string, std::string>;  // problem, label
 std::map<PairKey, const campaign::GroupAnalysis*> by_key(const campaign::Analysis& analysis) {
   std::map<PairKey, const campaign::GroupAnalysis*> groups;
   for (const auto& group : analysis.groups)
-    groups[{group.problem, group.solver}] = &group;
+    groups[{group.problem, group.solver_label}] = &group;
   return groups;
 }
 
@@ -192,7 +192,7 @@ std::vector<std::vector<std::string>> measure_rows(const Comparison& c) {
     bool first = true;
     for (const auto& m : pair.measures) {
       rows.push_back(
-          {first ? pair.problem : "", first ? pair.solver : "",
+          {first ? pair.problem : "", first ? pair.solver_label : "",
            first ? std::to_string(pair.identical_trials) + "/" + std::to_string(pair.matched_trials)
                  : "",
            m.measure, format_value(m.base_median, 6), format_value(m.new_median, 6),
@@ -273,7 +273,7 @@ std::vector<std::string> pair_conditions_notes(const Comparison& c) {
   std::vector<std::string> notes;
   for (const auto& pair : c.pairs) {
     if (pair.conditions_differences.empty()) continue;
-    std::string text = pair.problem + " / " + pair.solver + ": times under other conditions (";
+    std::string text = pair.problem + " / " + pair.solver_label + ": times under other conditions (";
     for (std::size_t i = 0; i < pair.conditions_differences.size(); ++i)
       text += (i == 0 ? "" : "; ") + pair.conditions_differences[i];
     notes.push_back(text + ")");
@@ -347,7 +347,7 @@ std::vector<std::string> option_notes(const Comparison& c) {
   for (const auto& pair : c.pairs)
     if (pair.options_differ)
       notes.push_back(
-          "solver '" + pair.solver + "' on " + pair.problem + " has different settings: BASE " +
+          "solver '" + pair.solver_label + "' on " + pair.problem + " has different settings: BASE " +
           options_text(pair.base_solver_id, pair.base_options) + "; NEW " +
           options_text(pair.new_solver_id, pair.new_options) + " (compared all the same)");
   return notes;
@@ -365,7 +365,7 @@ std::vector<std::string> regression_list(const Comparison& c) {
   std::vector<std::string> list;
   for (const auto& pair : c.pairs) {
     if (pair.failure_regression)
-      list.push_back(pair.problem + " / " + pair.solver + ": failed or infeasible trials " +
+      list.push_back(pair.problem + " / " + pair.solver_label + ": failed or infeasible trials " +
                      std::to_string(pair.base_failures) + " -> " +
                      std::to_string(pair.new_failures) +
                      (pair.newly_failed_seeds.empty()
@@ -377,7 +377,7 @@ std::vector<std::string> regression_list(const Comparison& c) {
   for (const auto& pair : c.pairs)
     for (const auto& m : pair.measures)
       if (m.regression)
-        list.push_back(pair.problem + " / " + pair.solver + ": " + m.measure + " " +
+        list.push_back(pair.problem + " / " + pair.solver_label + ": " + m.measure + " " +
                        format_value(m.base_median, 6) + " -> " + format_value(m.new_median, 6) +
                        " (p Holm " + format_value(m.p_adjusted, 3) + ")");
   return list;
@@ -476,7 +476,7 @@ void match_trials(PairComparison& pair, const Comparison& c, const campaign::Gro
     const auto match = base_by_seed.find(trial->run.seed);
     if (match == base_by_seed.end()) continue;
     if (match->second->run.budget != trial->run.budget)
-      throw CompareInputError("the budgets differ for " + pair.problem + " / " + pair.solver +
+      throw CompareInputError("the budgets differ for " + pair.problem + " / " + pair.solver_label +
                               " seed " + std::to_string(trial->run.seed) + ": " +
                               std::to_string(match->second->run.budget) + " in " + c.base_source +
                               ", " + std::to_string(trial->run.budget) + " in " + c.new_source +
@@ -511,7 +511,7 @@ void add_measures(PairComparison& pair, Comparison& c, const campaign::GroupAnal
     const double target = base_target.target;
     const campaign::TargetAnalysis* new_target = n.find_target(target);
     if (!new_target) {
-      c.notes.push_back(pair.problem + " / " + pair.solver + ": target " +
+      c.notes.push_back(pair.problem + " / " + pair.solver_label + ": target " +
                         format_value(target, 10) + " only in BASE, not compared");
       continue;
     }
@@ -543,7 +543,7 @@ PairComparison compare_pair(Comparison& c, const PairKey& key, const campaign::G
                             const campaign::ResultSet& next, const CompareOptions& options) {
   PairComparison pair;
   pair.problem = key.first;
-  pair.solver = key.second;
+  pair.solver_label = key.second;
   pair.base_trials = b.trials.size();
   pair.new_trials = n.trials.size();
   pair.base_solver_id = b.solver_id;
@@ -719,7 +719,7 @@ nlohmann::json to_json(const Comparison& c) {
     }
     pairs.push_back({
         {"problem", pair.problem},
-        {"solver", pair.solver},
+        {"solver", pair.solver_label},
         {"base_solver_id", pair.base_solver_id},
         {"new_solver_id", pair.new_solver_id},
         {"base_options", pair.base_options},

@@ -104,7 +104,7 @@ std::vector<std::vector<std::string>> pair_rows(const BuildsComparison& c) {
   for (const auto& pair : c.pairs) {
     bool first = true;
     for (const auto& m : pair.measures) {
-      rows.push_back(row(first ? pair.problem : "", first ? pair.solver : "", m, c.options));
+      rows.push_back(row(first ? pair.problem : "", first ? pair.solver_label : "", m, c.options));
       first = false;
     }
   }
@@ -120,7 +120,7 @@ std::vector<std::string> time_regressions(const BuildsComparison& c) {
   for (const auto& pair : c.pairs)
     for (const auto& m : pair.measures)
       if (m.regression)
-        lines.push_back(pair.problem + " / " + pair.solver + ": " + m.measure + " x" +
+        lines.push_back(pair.problem + " / " + pair.solver_label + ": " + m.measure + " x" +
                         format_value(m.ratio, 4) + " " + interval_text(m) + " (p Holm " +
                         format_value(m.p_adjusted, 3) + ")");
   return lines;
@@ -130,12 +130,12 @@ std::vector<std::string> quality_regressions(const BuildsComparison& c) {
   std::vector<std::string> lines;
   for (const auto& pair : c.quality.pairs) {
     if (pair.failure_regression)
-      lines.push_back(pair.problem + " / " + pair.solver + ": failed or infeasible trials " +
+      lines.push_back(pair.problem + " / " + pair.solver_label + ": failed or infeasible trials " +
                       std::to_string(pair.base_failures) + " -> " +
                       std::to_string(pair.new_failures));
     for (const auto& m : pair.measures)
       if (m.kind == MeasureKind::quality && m.regression)
-        lines.push_back(pair.problem + " / " + pair.solver + ": " + m.measure + " " +
+        lines.push_back(pair.problem + " / " + pair.solver_label + ": " + m.measure + " " +
                         format_value(m.base_median, 6) + " -> " + format_value(m.new_median, 6) +
                         " (p Holm " + format_value(m.p_adjusted, 3) + ")");
   }
@@ -335,7 +335,7 @@ nlohmann::json to_json(const BuildsComparison& c) {
     nlohmann::json measures = nlohmann::json::array();
     for (const auto& m : pair.measures)
       measures.push_back(measure_json(m, c.options));
-    pairs.push_back({{"problem", pair.problem}, {"solver", pair.solver}, {"measures", measures}});
+    pairs.push_back({{"problem", pair.problem}, {"solver", pair.solver_label}, {"measures", measures}});
   }
   const int status = exit_status(c);
   return {{"old", c.old_source},

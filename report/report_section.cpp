@@ -61,7 +61,7 @@ ReportContext::ReportContext(const campaign::ResultSet& results, const ReportOpt
     styles_[analysis_.solvers[i]] = gnuplot_style(styles[i]);
   }
   for (const auto& group : analysis_.groups)
-    trials_[{group.problem, group.solver}] = group.trials;
+    trials_[{group.problem, group.solver_label}] = group.trials;
 }
 
 const Trials* ReportContext::trials(const std::string& problem, const std::string& solver) const {

@@ -19,7 +19,7 @@ nlohmann::json to_json(const RunResult& r) {
     trace.push_back({point.evaluation, point.best_f});
   nlohmann::json json = {
       {"problem", r.problem},
-      {"solver", r.solver},
+      {"solver", r.solver_id},
       {"seed", r.seed},
       {"budget", r.budget},
       {"evaluations", r.evaluations},
@@ -39,7 +39,7 @@ nlohmann::json to_json(const RunResult& r) {
 RunResult run_result_from_json(const nlohmann::json& json) {
   RunResult r;
   r.problem = json.at("problem").get<std::string>();
-  r.solver = json.at("solver").get<std::string>();
+  r.solver_id = json.at("solver").get<std::string>();
   r.seed = whole_number<std::uint64_t>(json.at("seed"), "seed");
   r.budget = whole_number<std::uint64_t>(json.at("budget"), "budget");
   r.evaluations = whole_number<std::uint64_t>(json.at("evaluations"), "evaluations");

@@ -87,7 +87,7 @@ RunResult solve(const Problem& problem, const Solver& solver, const RunOptions& 
   check_run_options(options);
   RunResult result;
   result.problem = problem.id;
-  result.solver = solver.id();
+  result.solver_id = solver.id();
   result.seed = options.seed;
   result.budget = options.budget;
 
@@ -148,7 +148,7 @@ std::string brief_report(const RunResult& result) {
   char line[512];
   std::snprintf(
       line, sizeof line, "%s on %s: best %.10g after %llu of %llu evaluations (%s%s%s), %.3g s",
-      result.solver.c_str(), result.problem.c_str(), result.best_f,
+      result.solver_id.c_str(), result.problem.c_str(), result.best_f,
       static_cast<unsigned long long>(result.evaluations),
       static_cast<unsigned long long>(result.budget),
       std::string(to_string(result.termination)).c_str(),

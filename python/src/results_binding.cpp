@@ -65,7 +65,7 @@ py::list group_rows(const LoadedResults& results) {
   for (const campaign::GroupAnalysis& group : results.analysis.groups) {
     py::dict row;
     row["problem"] = group.problem;
-    row["solver"] = group.solver;
+    row["solver"] = group.solver_label;
     row["solver_id"] = group.solver_id;
     row["trials"] = group.trials.size();
     row["failures"] = group.failures;

@@ -76,8 +76,8 @@ TEST(Analysis, GroupsInCampaignOrderThenTheOthersWithTheirTrialsInOrder) {
   EXPECT_EQ(analysis.solvers, (std::vector<std::string>{"s1", "s2"}));
   ASSERT_EQ(analysis.groups.size(), 3u);
   EXPECT_EQ(analysis.groups[0].problem, "p");
-  EXPECT_EQ(analysis.groups[0].solver, "s1");
-  EXPECT_EQ(analysis.groups[1].solver, "s2");
+  EXPECT_EQ(analysis.groups[0].solver_label, "s1");
+  EXPECT_EQ(analysis.groups[1].solver_label, "s2");
   EXPECT_EQ(analysis.groups[2].problem, "q");
   const GroupAnalysis* s1 = analysis.find("p", "s1");
   ASSERT_NE(s1, nullptr);
@@ -196,8 +196,8 @@ TEST(Summary, RowsAndCsvCarryTheAnalysis) {
   const Analysis analysis = analyze(set);
   const auto rows = summarize(set, analysis);
   ASSERT_EQ(rows.size(), 2u);  // q is not a problem of the campaign
-  EXPECT_EQ(rows[0].solver, "s1");
-  EXPECT_EQ(rows[1].solver, "s2");
+  EXPECT_EQ(rows[0].solver_label, "s1");
+  EXPECT_EQ(rows[1].solver_label, "s2");
   const std::string csv = summary_csv(rows);
   const std::string expected =
       "problem,solver,trials,failures,best_f_median,best_f_q1,best_f_q3,success_rate_5,ert_5,"
@@ -212,10 +212,10 @@ TEST(Summary, RowsAndCsvCarryTheAnalysis) {
 TEST(Summary, ColumnsAreTheUnionOfTargetsInOrderOfFirstAppearance) {
   std::vector<SummaryRow> rows(2);
   rows[0].problem = "a";
-  rows[0].solver = "s";
+  rows[0].solver_label = "s";
   rows[0].targets = {{3.0, 1.0, 2.0}, {1.0, 0.0, std::nullopt}};
   rows[1].problem = "b";
-  rows[1].solver = "s";
+  rows[1].solver_label = "s";
   rows[1].targets = {{2.0, 0.5, 8.0}, {3.0, 0.25, 16.0}, {3.0, 0.0, std::nullopt}};
   const std::string csv = summary_csv(rows);
   EXPECT_NE(csv.find(",success_rate_3,ert_3,success_rate_1,ert_1,success_rate_2,ert_2,"),

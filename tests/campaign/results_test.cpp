@@ -24,7 +24,7 @@ ResultSet example() {
   results.campaign.targets = {{"robot-apr20-case1", {10.0, 3.15}}};
   Trial trial;
   trial.run.problem = "robot-apr20-case1";
-  trial.run.solver = "mc";
+  trial.run.solver_id = "mc";
   trial.run.seed = 12345678901234ULL;
   trial.run.budget = 100;
   trial.run.evaluations = 100;
@@ -68,7 +68,7 @@ TEST(Results, SaveAndLoadGiveTheSameResultSet) {
   EXPECT_EQ(to_json(loaded), to_json(saved));
   ASSERT_EQ(loaded.trials.size(), 2u);
   EXPECT_EQ(loaded.trials[0].label, "mc-b8");
-  EXPECT_EQ(loaded.trials[0].run.solver, "mc");
+  EXPECT_EQ(loaded.trials[0].run.solver_id, "mc");
   EXPECT_EQ(loaded.trials[0].evaluations_to_target[0].evaluations, 40u);
   EXPECT_FALSE(loaded.trials[0].evaluations_to_target[1].evaluations.has_value());
   EXPECT_EQ(loaded.trials[1].run.termination, Termination::failed);

@@ -42,7 +42,7 @@ campaign::ResultSet fixture_set() {
       trial.solver_id = "one-plus-one";
       trial.repetition = 0;
       trial.run.problem = problem;
-      trial.run.solver = "one-plus-one";
+      trial.run.solver_id = "one-plus-one";
       trial.run.evaluations = remaining;
       trial.run.budget = remaining;
       trial.run.termination = Termination::budget_exhausted;

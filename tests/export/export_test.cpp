@@ -32,7 +32,7 @@ campaign::Trial make_trial(const std::string& problem, std::vector<TracePoint> t
   trial.run.termination = Termination::budget_exhausted;
   trial.label = "cma es";
   trial.solver_id = "cmaes";
-  trial.run.solver = "cmaes";
+  trial.run.solver_id = "cmaes";
   return trial;
 }
 

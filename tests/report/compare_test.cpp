@@ -54,7 +54,7 @@ const Sets& sets() {
 const PairComparison& pair(const Comparison& c, const std::string& problem,
                            const std::string& solver) {
   for (const auto& p : c.pairs)
-    if (p.problem == problem && p.solver == solver) return p;
+    if (p.problem == problem && p.solver_label == solver) return p;
   throw std::runtime_error("no pair " + problem + " / " + solver);
 }
 
@@ -88,7 +88,7 @@ TEST(Compare, TwoRunsOfTheSameCampaignShowNoRegression) {
   }
   for (const auto& p : c.pairs) {
     EXPECT_EQ(p.matched_trials, 10u);
-    EXPECT_EQ(p.identical_trials, 10u) << p.problem << " / " << p.solver;
+    EXPECT_EQ(p.identical_trials, 10u) << p.problem << " / " << p.solver_label;
     EXPECT_FALSE(p.options_differ);
     EXPECT_TRUE(p.identical());  // the same trials: every quality measure identical
     for (const auto& m : p.measures) {
@@ -97,7 +97,7 @@ TEST(Compare, TwoRunsOfTheSameCampaignShowNoRegression) {
         EXPECT_TRUE(m.identical) << m.measure;
       }
       if (m.kind == MeasureKind::quality) {
-        EXPECT_FALSE(m.regression) << p.problem << " / " << p.solver << " " << m.measure;
+        EXPECT_FALSE(m.regression) << p.problem << " / " << p.solver_label << " " << m.measure;
       }
     }
   }
@@ -199,7 +199,7 @@ campaign::ResultSet make(const Synthetic& setup) {
   set.campaign.solvers = {{"s", "s", {}}};
   for (std::size_t i = 0; i < setup.best_f.size(); ++i) {
     campaign::Trial trial;
-    trial.label = trial.solver_id = trial.run.solver = "s";
+    trial.label = trial.solver_id = trial.run.solver_id = "s";
     trial.run.problem = "p";
     trial.run.seed = setup.first_seed + i;
     trial.repetition = i + 1;
@@ -460,7 +460,7 @@ TEST(Compare, APairMissingFromNewIsInconclusive) {
   base.campaign.solvers.push_back({"t", "t", {}});
   for (std::size_t i = 0; i < 10; ++i) {
     campaign::Trial trial = base.trials[i];
-    trial.label = trial.solver_id = trial.run.solver = "t";
+    trial.label = trial.solver_id = trial.run.solver_id = "t";
     base.trials.push_back(trial);
   }
   const Comparison c = compare_results(base, next, {});

@@ -77,7 +77,7 @@ TEST(Renderers, CompareMeasuresAreTheAnalysisSamples) {
   const Comparison c = compare_results(set, set, CompareOptions{});
   ASSERT_EQ(c.pairs.size(), 2u);
   const PairComparison& pair = c.pairs[0];
-  EXPECT_EQ(pair.solver, "s1");
+  EXPECT_EQ(pair.solver_label, "s1");
   EXPECT_EQ(pair.identical_trials, 4u);
   const campaign::GroupAnalysis& group = *analysis.find("p", "s1");
   std::vector<std::string> names;

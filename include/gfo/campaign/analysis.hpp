@@ -61,7 +61,7 @@ struct TargetAnalysis {
 
 struct GroupAnalysis {
   std::string problem;
-  std::string solver;     // label
+  std::string solver_label;
   std::string solver_id;  // of the first trial
   std::vector<const Trial*> trials;
   std::size_t failures = 0;  // trials that ended with Termination::failed

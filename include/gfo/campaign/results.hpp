@@ -4,7 +4,7 @@
 //
 // Contract:
 // - A Trial is a gfo::RunResult plus its place in the campaign. In JSON, "solver" is the
-//   label (unique in the campaign) and "solver_id" the registry id; in memory run.solver is the
+//   label (unique in the campaign) and "solver_id" the registry id; in memory run.solver_id is the
 //   registry id, as gfo::solve sets it.
 // - evaluations_to_target has one entry per target of the trial's problem, in the campaign's
 //   order: the first evaluation at which best_f <= target, or nullopt (null) if never.
@@ -38,7 +38,7 @@ struct TargetHit {
 };
 
 struct Trial {
-  RunResult run;  // run.solver is the registry id
+  RunResult run;  // run.solver_id is the registry id
   std::string label;
   std::string solver_id;
   std::uint64_t repetition = 0;

@@ -25,7 +25,7 @@ struct TargetSummary {
 
 struct SummaryRow {
   std::string problem;
-  std::string solver;  // label
+  std::string solver_label;
   std::size_t trials = 0;
   std::size_t failures = 0;
   double best_f_median = 0.0;  // +inf when no trial found a feasible point

@@ -101,7 +101,7 @@ struct MeasureComparison {
 
 struct PairComparison {
   std::string problem;
-  std::string solver;  // label
+  std::string solver_label;
   std::string base_solver_id, new_solver_id;
   ParameterMap base_options, new_options;
   bool options_differ = false;  // id or options

@@ -50,7 +50,7 @@ struct PairedMeasure {
 };
 
 struct PairedGroup {
-  std::string problem, solver;
+  std::string problem, solver_label;
   std::vector<PairedMeasure> measures;
 };
 

@@ -49,7 +49,7 @@ struct RunOptions {
 
 struct RunResult {
   std::string problem;
-  std::string solver;
+  std::string solver_id;  // its registry id (RunResult JSON: "solver")
   std::uint64_t seed = 0;
   std::uint64_t budget = 0;
   std::uint64_t evaluations = 0;
