@@ -73,9 +73,10 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
   csv += ",wall_seconds_median,objective_share\n";
   std::vector<const TargetSummary*> cells;
   for (const auto& row : rows) {
-    csv += csv_text(row.problem) + "," + csv_text(row.solver_label) + "," + std::to_string(row.trials) +
-           "," + std::to_string(row.failures) + "," + csv_number(row.best_f_median) + "," +
-           csv_number(row.best_f_q1) + "," + csv_number(row.best_f_q3);
+    csv += csv_text(row.problem) + "," + csv_text(row.solver_label) + "," +
+           std::to_string(row.trials) + "," + std::to_string(row.failures) + "," +
+           csv_number(row.best_f_median) + "," + csv_number(row.best_f_q1) + "," +
+           csv_number(row.best_f_q3);
     // The row's first entry of each target, in its column.
     cells.assign(targets.size(), nullptr);
     for (const auto& target : row.targets) {

@@ -273,7 +273,8 @@ std::vector<std::string> pair_conditions_notes(const Comparison& c) {
   std::vector<std::string> notes;
   for (const auto& pair : c.pairs) {
     if (pair.conditions_differences.empty()) continue;
-    std::string text = pair.problem + " / " + pair.solver_label + ": times under other conditions (";
+    std::string text =
+        pair.problem + " / " + pair.solver_label + ": times under other conditions (";
     for (std::size_t i = 0; i < pair.conditions_differences.size(); ++i)
       text += (i == 0 ? "" : "; ") + pair.conditions_differences[i];
     notes.push_back(text + ")");
@@ -346,10 +347,11 @@ std::vector<std::string> option_notes(const Comparison& c) {
   std::vector<std::string> notes;
   for (const auto& pair : c.pairs)
     if (pair.options_differ)
-      notes.push_back(
-          "solver '" + pair.solver_label + "' on " + pair.problem + " has different settings: BASE " +
-          options_text(pair.base_solver_id, pair.base_options) + "; NEW " +
-          options_text(pair.new_solver_id, pair.new_options) + " (compared all the same)");
+      notes.push_back("solver '" + pair.solver_label + "' on " + pair.problem +
+                      " has different settings: BASE " +
+                      options_text(pair.base_solver_id, pair.base_options) + "; NEW " +
+                      options_text(pair.new_solver_id, pair.new_options) +
+                      " (compared all the same)");
   return notes;
 }
 

@@ -335,7 +335,8 @@ nlohmann::json to_json(const BuildsComparison& c) {
     nlohmann::json measures = nlohmann::json::array();
     for (const auto& m : pair.measures)
       measures.push_back(measure_json(m, c.options));
-    pairs.push_back({{"problem", pair.problem}, {"solver", pair.solver_label}, {"measures", measures}});
+    pairs.push_back(
+        {{"problem", pair.problem}, {"solver", pair.solver_label}, {"measures", measures}});
   }
   const int status = exit_status(c);
   return {{"old", c.old_source},
