@@ -239,8 +239,7 @@ ProblemOutline outline_problem(std::string_view id) {
     const Problem problem = make_problem(id);
     outline.id = problem.id;
     outline.dimension = problem.dimension();
-    if (problem.best_known)
-      outline.best_known_value = problem.best_known->value;
+    if (problem.best_known) outline.best_known_value = problem.best_known->value;
   }
   outline.key = problem_key(outline.id);
   return outline;

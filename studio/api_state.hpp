@@ -1,6 +1,7 @@
 // The API's state: its parts, each in a file of its own. routes.cpp reads a request's path
 // and hands it on; sessions.cpp keeps the sessions, jobs.cpp runs the jobs, and each lesson
-// (lesson.hpp; the robot's in problems/robot_apr20/studio_lesson.cpp) answers the routes under its name.
+// (lesson.hpp; the robot's in problems/robot_apr20/studio_lesson.cpp) answers the routes under its
+// name.
 #pragma once
 
 #include <map>

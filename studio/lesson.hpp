@@ -1,6 +1,7 @@
 // A lesson of the studio: routes of its own under /api/sessions/S/<route>/, state kept in the
-// session, runs through the job queue. The robot's interval reduction (problems/robot_apr20/studio_lesson.cpp) is
-// one; routes.cpp hands a lesson every request under its route.
+// session, runs through the job queue. The robot's interval reduction
+// (problems/robot_apr20/studio_lesson.cpp) is one; routes.cpp hands a lesson every request under
+// its route.
 #pragma once
 
 #include <memory>

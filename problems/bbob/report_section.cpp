@@ -192,8 +192,8 @@ std::string bbob_view(ReportContext& context, const campaign::BbobAnalysis& bbob
     // Appended rather than "f" + f + ...: GCC 12 warns falsely (-Wstringop-overflow) there.
     std::string caption = "f";
     caption.append(f).append(": ERT / D against D");
-    body += figure_html(bbob_ert_plot(context, bbob, function, easy, final, "bbob-ert-f" + f),
-                        caption);
+    body +=
+        figure_html(bbob_ert_plot(context, bbob, function, easy, final, "bbob-ert-f" + f), caption);
   }
   return body;
 }

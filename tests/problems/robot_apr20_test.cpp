@@ -1,5 +1,5 @@
-// The APR 20 model against values from outside problems/robot_apr20/robot_apr20.cpp: the paper's Table 2,
-// a numerical solution of the equilibrium equations (1)-(6), the direct transcription in
+// The APR 20 model against values from outside problems/robot_apr20/robot_apr20.cpp: the paper's
+// Table 2, a numerical solution of the equilibrium equations (1)-(6), the direct transcription in
 // problems/robot_apr20/reference.cpp, and exact invariances of the mechanics.
 #include <gfo/problems/robot_apr20.hpp>
 

@@ -1,6 +1,7 @@
 // The APR 20 robot by virtual work: an independent formulation of the force at joint C, for
-// checking the closed form of problems/robot_apr20/robot_apr20.cpp. Test-only: it is slow (a few dozen
-// energy evaluations per force) and its only use is to check the fast model, which users call.
+// checking the closed form of problems/robot_apr20/robot_apr20.cpp. Test-only: it is slow (a few
+// dozen energy evaluations per force) and its only use is to check the fast model, which users
+// call.
 //
 // The mechanism with its two springs is conservative. At a position C of the joint between
 // links 6 and 8, the force F that must be applied at C to hold the robot still is the gradient

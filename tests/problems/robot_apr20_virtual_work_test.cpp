@@ -1,5 +1,5 @@
-// The closed form of problems/robot_apr20/robot_apr20.cpp against virtual work: the force at C is the
-// gradient of the potential energy of gravity and springs, written from the geometry alone in
+// The closed form of problems/robot_apr20/robot_apr20.cpp against virtual work: the force at C is
+// the gradient of the potential energy of gravity and springs, written from the geometry alone in
 // tests/problems/robot_apr20_virtual_work.cpp and differentiated numerically.
 //
 // What is found. In the geometric reading of the arctans the closed form is the gradient of the

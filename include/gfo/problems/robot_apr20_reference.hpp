@@ -1,8 +1,9 @@
 // The APR 20 balancing objective as a direct transcription of the paper's printed equations:
 // for every grid point, (12)-(13) for the angles, (5a)-(6d) for the spring moments with their
 // trigonometry, and (10)-(11) for the forces exactly as printed (dividing by cos(phi1) and
-// cos(phi1 - phi2) and multiplying back). It is the baseline that problems/robot_apr20/robot_apr20.cpp is
-// checked against and timed against; it is deliberately not optimised.
+// cos(phi1 - phi2) and multiplying back). It is the baseline that
+// problems/robot_apr20/robot_apr20.cpp is checked against and timed against; it is deliberately not
+// optimised.
 #pragma once
 
 #include <span>
