@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -317,6 +318,71 @@ Trial run_trial(const CampaignSpec& spec, const Problem& problem, const Solver& 
   return trial;
 }
 
+// Refuses a campaign that would not fit the output folder's disk or the machine's memory (the
+// footprint, before anything is written), passes on the footprint's warnings, and creates the
+// folder.
+void prepare_output_folder(const CampaignSpec& spec, const std::vector<std::size_t>& dimensions,
+                           const std::filesystem::path& out_dir,
+                           const std::function<void(const std::string&)>& warn) {
+  const FootprintVerdict footprint =
+      judge_footprint(estimate_footprint(spec, dimensions),
+                      free_disk_bytes(out_dir).value_or(std::numeric_limits<double>::infinity()),
+                      machine_memory_bytes().value_or(std::numeric_limits<double>::infinity()));
+  if (footprint.refusal)
+    throw std::invalid_argument("campaign '" + spec.name + "': " + *footprint.refusal);
+  for (const auto& warning : footprint.warnings)
+    warn("campaign '" + spec.name + "': " + warning);
+  std::error_code error;
+  std::filesystem::create_directories(out_dir, error);
+  if (error)
+    throw std::runtime_error(out_dir.string() + ": cannot be created (" + error.message() + ")");
+}
+
+// The journal's trials in the campaign's order, each at its index; a trial of another campaign
+// (no index has its problem, label, repetition and seed) or a second copy is passed over.
+std::vector<std::optional<Trial>> resume(const CampaignSpec& spec, std::vector<Trial> journal) {
+  const std::size_t total = spec.trial_count();
+  std::unordered_map<std::string, std::size_t> index_of;
+  for (std::size_t i = 0; i < total; ++i) {
+    const TrialKey key = trial_key(spec, i);
+    const auto& problem = spec.problems[key.problem_index];
+    const auto& label = spec.solvers[key.solver_index].label;
+    const auto repetition = spec.repetitions[key.repetition_index];
+    index_of[trial_identity(problem, label, repetition,
+                            trial_seed(spec.seed, problem, label, repetition))] = i;
+  }
+  std::vector<std::optional<Trial>> done(total);
+  for (auto& trial : journal) {
+    const auto found = index_of.find(
+        trial_identity(trial.problem(), trial.label, trial.repetition, trial.run.seed));
+    if (found == index_of.end() || done[found->second]) continue;
+    done[found->second] = std::move(trial);
+  }
+  return done;
+}
+
+// Starts measuring the machine's conditions: each block is appended to `path` and to
+// `conditions` (under `mutex`: the monitor writes from its own thread), numbered after those of
+// earlier calls.
+void start_monitor(std::optional<ConditionsMonitor>& monitor, Conditions& conditions,
+                   std::mutex& mutex, const std::filesystem::path& path) {
+  const std::size_t first = conditions.empty() ? 0 : conditions.blocks.back().index + 1;
+  const std::size_t run = conditions.empty() ? 0 : conditions.blocks.back().run + 1;
+  monitor.emplace(first, run, [&conditions, &mutex, path](const ConditionsBlock& block) {
+    const Descriptor file(::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644));
+    if (file.get() >= 0) append_line(file.get(), to_json(block).dump() + "\n", path);
+    std::lock_guard guard(mutex);
+    conditions.blocks.push_back(block);
+  });
+}
+
+// results.json (with this machine's description) and summary.csv, each written atomically.
+void write_results(ResultSet& results, const std::filesystem::path& out_dir) {
+  results.machine = machine_info();
+  save_results_atomically(results, out_dir / "results.json");
+  write_file_atomically(out_dir / "summary.csv", summary_csv(summarize(results)));
+}
+
 }  // namespace
 
 const Problem& CurrentProblem::get(const CampaignSpec& spec, std::size_t problem_index) {
@@ -374,52 +440,18 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
   std::vector<std::size_t> dimensions;  // per problem: the footprint's and the budgets'
   for (const auto& id : spec.problems)
     dimensions.push_back(outline_problem(id).dimension);
-  {
-    // What the campaign will write and hold, before anything is written.
-    const FootprintVerdict footprint = judge_footprint(
-        estimate_footprint(spec, dimensions),
-        free_disk_bytes(options.out_dir).value_or(std::numeric_limits<double>::infinity()),
-        machine_memory_bytes().value_or(std::numeric_limits<double>::infinity()));
-    if (footprint.refusal)
-      throw std::invalid_argument("campaign '" + spec.name + "': " + *footprint.refusal);
-    for (const auto& warning : footprint.warnings) {
-      outcome.warnings.push_back("campaign '" + spec.name + "': " + warning);
-      if (options.warning) options.warning(outcome.warnings.back());
-    }
-  }
-  {
-    std::error_code error;
-    std::filesystem::create_directories(options.out_dir, error);
-    if (error)
-      throw std::runtime_error(options.out_dir.string() + ": cannot be created (" +
-                               error.message() + ")");
-  }
-  const auto lock = lock_output_folder(options.out_dir);
-  outcome.journal = options.out_dir / "journal.jsonl";
-  const nlohmann::json header = journal_header(spec);
   const auto warn = [&](const std::string& warning) {
     outcome.warnings.push_back(warning);
     if (options.warning) options.warning(warning);
   };
+  prepare_output_folder(spec, dimensions, options.out_dir, warn);
+  const auto lock = lock_output_folder(options.out_dir);
+  outcome.journal = options.out_dir / "journal.jsonl";
+  const nlohmann::json header = journal_header(spec);
   JournalContents journal = read_journal(outcome.journal, header, spec, warn);
-
-  std::unordered_map<std::string, std::size_t> index_of;
-  for (std::size_t i = 0; i < outcome.total; ++i) {
-    const TrialKey key = trial_key(spec, i);
-    const auto& problem = spec.problems[key.problem_index];
-    const auto& label = spec.solvers[key.solver_index].label;
-    const auto repetition = spec.repetitions[key.repetition_index];
-    index_of[trial_identity(problem, label, repetition,
-                            trial_seed(spec.seed, problem, label, repetition))] = i;
-  }
-  std::vector<std::optional<Trial>> done(outcome.total);
-  for (auto& trial : journal.trials) {
-    const auto found = index_of.find(
-        trial_identity(trial.problem(), trial.label, trial.repetition, trial.run.seed));
-    if (found == index_of.end() || done[found->second]) continue;
-    done[found->second] = std::move(trial);
-    ++outcome.resumed;
-  }
+  std::vector<std::optional<Trial>> done = resume(spec, std::move(journal.trials));
+  outcome.resumed = static_cast<std::size_t>(
+      std::count_if(done.begin(), done.end(), [](const auto& trial) { return trial.has_value(); }));
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < outcome.total; ++i)
     if (!done[i]) pending.push_back(i);
@@ -441,17 +473,8 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
   std::mutex conditions_mutex;  // guards conditions, written from the monitor's thread
   Conditions conditions = read_conditions(conditions_path, warn);
   std::optional<ConditionsMonitor> monitor;
-  if (options.measure_conditions && !pending.empty()) {
-    const std::size_t first = conditions.empty() ? 0 : conditions.blocks.back().index + 1;
-    const std::size_t run = conditions.empty() ? 0 : conditions.blocks.back().run + 1;
-    monitor.emplace(first, run, [&](const ConditionsBlock& block) {
-      const Descriptor file(
-          ::open(conditions_path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644));
-      if (file.get() >= 0) append_line(file.get(), to_json(block).dump() + "\n", conditions_path);
-      std::lock_guard guard(conditions_mutex);
-      conditions.blocks.push_back(block);
-    });
-  }
+  if (options.measure_conditions && !pending.empty())
+    start_monitor(monitor, conditions, conditions_mutex, conditions_path);
 
   // Progress estimates the time left from the budgets of the trials still to run, which grow
   // with the dimension under budget_per_dimension, rather than from their number.
@@ -536,11 +559,7 @@ CampaignRun run_campaign(CampaignSpec spec, const RunnerOptions& options) {
                      !(options.stop != nullptr && options.stop->load());
   // A stop requested once the last trial is done still writes the results: the atomic writes
   // finish (they block SIGINT and SIGTERM while they run) or never start.
-  if (outcome.complete) {
-    outcome.results.machine = machine_info();
-    save_results_atomically(outcome.results, options.out_dir / "results.json");
-    write_file_atomically(options.out_dir / "summary.csv", summary_csv(summarize(outcome.results)));
-  }
+  if (outcome.complete) write_results(outcome.results, options.out_dir);
   return outcome;
 }
 
