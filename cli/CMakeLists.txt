@@ -1,4 +1,4 @@
-# The command line: a library (gfo::run_command_line, for programs that register their own
+# The command line: a library (gfo::cli::run_command_line, for programs that register their own
 # problems and solvers) and the gfobench program, which is nothing but a call to it.
 gfo_library(cli
   campaign_commands.cpp
