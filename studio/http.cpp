@@ -162,42 +162,27 @@ std::multimap<std::string, std::string> parse_query(std::string_view target) {
   return query;
 }
 
-ParsedRequest parse_request(std::string_view bytes, const HttpLimits& limits, bool at_end) {
-  const std::string expected_line = "expected METHOD TARGET HTTP/1.1, e.g. GET / HTTP/1.1";
-  // Empty lines before the request line are skipped (RFC 9112, 2.2).
-  std::size_t begin = 0;
-  while (begin < bytes.size() && (bytes[begin] == '\r' || bytes[begin] == '\n'))
-    ++begin;
-  const Line request_line = line_at(bytes, begin);
-  // Method, target and version with a space between: the line can be no longer than this.
-  const std::size_t max_line = limits.max_target_bytes + 32;
-  if (request_line.next == std::string_view::npos) {
-    if (request_line.text.size() > max_line)
-      return refused(414, "the request line is longer than " + std::to_string(max_line) +
-                              " bytes; expected a target of at most " +
-                              std::to_string(limits.max_target_bytes) + " bytes");
-    if (at_end)
-      return refused(400, bytes.empty()
-                              ? "the connection closed before a request was sent; " + expected_line
-                              : "the connection closed before the request line ended "
-                                "with a line break; " +
-                                    expected_line);
-    return {};
-  }
+namespace {
 
-  HttpRequest request;
-  const std::string_view line = request_line.text;
+// The steps of parse_request. Each fills its part of `request`, or returns what parse_request
+// answers instead: a refusal, or "incomplete" while more bytes are needed.
+using Answer = std::optional<ParsedRequest>;
+
+const std::string kExpectedLine = "expected METHOD TARGET HTTP/1.1, e.g. GET / HTTP/1.1";
+
+// METHOD TARGET HTTP/1.1.
+Answer read_request_line(std::string_view line, const HttpLimits& limits, HttpRequest& request) {
   const auto first_space = line.find(' ');
   const auto last_space = line.rfind(' ');
   if (first_space == std::string_view::npos || first_space == last_space)
     return refused(
-        400, "the request line '" + quoted_prefix(line) + "' could not be read; " + expected_line);
+        400, "the request line '" + quoted_prefix(line) + "' could not be read; " + kExpectedLine);
   const std::string_view method = line.substr(0, first_space);
   const std::string_view target = line.substr(first_space + 1, last_space - first_space - 1);
   const std::string_view version = line.substr(last_space + 1);
   if (!is_token(method))
     return refused(
-        400, "the request line '" + quoted_prefix(line) + "' has no method; " + expected_line);
+        400, "the request line '" + quoted_prefix(line) + "' has no method; " + kExpectedLine);
   if (version != "HTTP/1.1" && version != "HTTP/1.0") {
     const bool looks_like_http = version.size() == 8 && version.substr(0, 5) == "HTTP/" &&
                                  std::isdigit(static_cast<unsigned char>(version[5])) &&
@@ -207,7 +192,7 @@ ParsedRequest parse_request(std::string_view bytes, const HttpLimits& limits, bo
       return refused(505, "HTTP version '" + std::string(version) +
                               "' is not served; expected HTTP/1.1 (or HTTP/1.0)");
     return refused(400, "the request line '" + quoted_prefix(line) +
-                            "' does not end in an HTTP version; " + expected_line);
+                            "' does not end in an HTTP version; " + kExpectedLine);
   }
   if (target.size() > limits.max_target_bytes)
     return refused(414, "the request target has " + std::to_string(target.size()) +
@@ -222,9 +207,12 @@ ParsedRequest parse_request(std::string_view bytes, const HttpLimits& limits, bo
                    "method '" + quoted_prefix(method) + "' is not served; expected GET or POST");
   request.method = std::string(method);
   request.target = std::string(target);
+  return std::nullopt;
+}
 
-  // The headers, up to the empty line that ends them.
-  std::size_t at = request_line.next;
+// The headers from `at` up to the empty line that ends them; `at` is then where the body starts.
+Answer read_headers(std::string_view bytes, std::size_t& at, const HttpLimits& limits, bool at_end,
+                    HttpRequest& request) {
   for (;;) {
     const Line header = line_at(bytes, at);
     const std::size_t head_so_far =
@@ -238,10 +226,10 @@ ParsedRequest parse_request(std::string_view bytes, const HttpLimits& limits, bo
                        "the connection closed before the headers ended with an empty "
                        "line; expected each header on a line of its own, then an empty "
                        "line");
-      return {};
+      return ParsedRequest{};
     }
     at = header.next;
-    if (header.text.empty()) break;
+    if (header.text.empty()) return std::nullopt;
     if (header.text.front() == ' ' || header.text.front() == '\t')
       return refused(400, "header line '" + quoted_prefix(header.text) +
                               "' continues the one before (obsolete line folding); expected "
@@ -258,12 +246,13 @@ ParsedRequest parse_request(std::string_view bytes, const HttpLimits& limits, bo
                               "text");
     request.headers.emplace_back(lower(header.text.substr(0, colon)), std::string(value));
   }
-  const std::size_t head_end = at;
+}
 
-  // The body: Content-Length bytes. Chunked bodies are not taken (no client of the studio
-  // sends them), and a length that is not a plain count is refused, never guessed.
-  std::optional<std::size_t> length;
-  bool expects_continue = false;
+// The body's length from Content-Length, and whether the client waits for "100 Continue".
+// Chunked bodies are not taken (no client of the studio sends them), and a length that is not
+// a plain count is refused, never guessed.
+Answer read_body_length(const HttpRequest& request, const HttpLimits& limits,
+                        std::optional<std::size_t>& length, bool& expects_continue) {
   for (const auto& [name, value] : request.headers) {
     if (name == "transfer-encoding")
       return refused(501, "Transfer-Encoding '" + quoted_prefix(value) +
@@ -298,6 +287,41 @@ ParsedRequest parse_request(std::string_view bytes, const HttpLimits& limits, bo
     return refused(411,
                    "a POST needs a Content-Length header; expected Content-Length: "
                    "<bytes of the JSON body>");
+  return std::nullopt;
+}
+
+}  // namespace
+
+ParsedRequest parse_request(std::string_view bytes, const HttpLimits& limits, bool at_end) {
+  // Empty lines before the request line are skipped (RFC 9112, 2.2).
+  std::size_t begin = 0;
+  while (begin < bytes.size() && (bytes[begin] == '\r' || bytes[begin] == '\n'))
+    ++begin;
+  const Line request_line = line_at(bytes, begin);
+  // Method, target and version with a space between: the line can be no longer than this.
+  const std::size_t max_line = limits.max_target_bytes + 32;
+  if (request_line.next == std::string_view::npos) {
+    if (request_line.text.size() > max_line)
+      return refused(414, "the request line is longer than " + std::to_string(max_line) +
+                              " bytes; expected a target of at most " +
+                              std::to_string(limits.max_target_bytes) + " bytes");
+    if (at_end)
+      return refused(400, bytes.empty()
+                              ? "the connection closed before a request was sent; " + kExpectedLine
+                              : "the connection closed before the request line ended "
+                                "with a line break; " +
+                                    kExpectedLine);
+    return {};
+  }
+
+  HttpRequest request;
+  if (Answer answer = read_request_line(request_line.text, limits, request)) return *answer;
+  std::size_t head_end = request_line.next;
+  if (Answer answer = read_headers(bytes, head_end, limits, at_end, request)) return *answer;
+  std::optional<std::size_t> length;
+  bool expects_continue = false;
+  if (Answer answer = read_body_length(request, limits, length, expects_continue)) return *answer;
+
   const std::size_t body_bytes = length.value_or(0);
   if (bytes.size() - head_end < body_bytes) {
     if (at_end)
@@ -311,6 +335,7 @@ ParsedRequest parse_request(std::string_view bytes, const HttpLimits& limits, bo
   }
   request.body = std::string(bytes.substr(head_end, body_bytes));
 
+  const std::string_view target = request.target;
   const std::string_view raw_path = target.substr(0, target.find('?'));
   request.path = percent_decode(raw_path, false);
   if (has_control(request.path, false))
