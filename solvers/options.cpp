@@ -14,7 +14,7 @@ void refuse_option(std::string_view solver, std::string_view name, std::string_v
                               std::string(rule));
 }
 
-namespace options_detail {
+namespace detail {
 
 std::optional<long long> parse_integer(std::string_view text) {
   long long value = 0;
@@ -64,6 +64,6 @@ void refuse_unknown(std::string_view solver, std::string_view name,
   throw std::invalid_argument(message);
 }
 
-}  // namespace options_detail
+}  // namespace detail
 
 }  // namespace gfo

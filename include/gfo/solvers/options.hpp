@@ -70,7 +70,7 @@ struct OptionDoc {
 [[noreturn]] void refuse_option(std::string_view solver, std::string_view name,
                                 std::string_view value, std::string_view rule);
 
-namespace options_detail {
+namespace detail {
 
 // The text of a whole number or a finite number, entirely; nothing for anything else.
 std::optional<long long> parse_integer(std::string_view text);
@@ -86,7 +86,7 @@ std::string choice_rule(const std::vector<std::string_view>& names);
 [[noreturn]] void refuse_unknown(std::string_view solver, std::string_view name,
                                  const std::vector<std::string>& known);
 
-}  // namespace options_detail
+}  // namespace detail
 
 template <typename Options>
 class OptionTable {
@@ -141,7 +141,7 @@ class OptionTable {
   void read(const ParameterMap& given, Options& options) const {
     for (const auto& [name, text] : given) {
       const Entry* entry = find(name);
-      if (entry == nullptr) options_detail::refuse_unknown(solver_, name, names());
+      if (entry == nullptr) detail::refuse_unknown(solver_, name, names());
       if (!entry->parse(text, options) || !entry->in_range(options))
         refuse_option(solver_, name, text, entry->rule_with_checks());
     }
@@ -254,9 +254,9 @@ class OptionTable<Options>::Number final : public OptionTable<Options>::Entry {
   bool parse(std::string_view text, Options& options) const override {
     std::optional<T> value;
     if constexpr (kInteger) {
-      value = options_detail::parse_integer(text);
+      value = detail::parse_integer(text);
     } else {
-      value = options_detail::parse_real(text);
+      value = detail::parse_real(text);
     }
     if (!value) return false;
     options.*field_ = *value;
@@ -276,7 +276,7 @@ class OptionTable<Options>::Number final : public OptionTable<Options>::Entry {
     const auto bound = [](const std::optional<T>& b) {
       return b ? std::optional<std::string>(text(*b)) : std::nullopt;
     };
-    return options_detail::number_rule(kInteger, bound(min_), min_open_, bound(max_), max_open_);
+    return detail::number_rule(kInteger, bound(min_), min_open_, bound(max_), max_open_);
   }
 
  private:
@@ -284,7 +284,7 @@ class OptionTable<Options>::Number final : public OptionTable<Options>::Entry {
 
   static std::string text(T value) {
     if constexpr (kInteger) {
-      return options_detail::format_integer(value);
+      return detail::format_integer(value);
     } else {
       return format_real(value);
     }
@@ -325,13 +325,13 @@ class OptionTable<Options>::Choice final : public OptionTable<Options>::Entry {
   std::string format(const Options& options) const override {
     const std::string_view name = name_of<E>(names_, options.*field_);
     if (!name.empty()) return std::string(name);
-    return "enum value " + options_detail::format_integer(static_cast<long long>(options.*field_));
+    return "enum value " + detail::format_integer(static_cast<long long>(options.*field_));
   }
   std::string rule() const override {
     std::vector<std::string_view> names;
     for (const auto& entry : names_)
       names.push_back(entry.name);
-    return options_detail::choice_rule(names);
+    return detail::choice_rule(names);
   }
 
  private:
