@@ -59,6 +59,14 @@ const OptionTable<CmaesOptions>& CmaesOptions::table() {
              "BIPOP: budget of the regime that found the best value, per the other's (1: Hansen "
              "2009)")
         .range(1.0, 100.0);
+    t.option(&O::global_share, "global_share",
+             "BIPOP: share of the small-population runs that start at the default lambda and "
+             "sigma0")
+        .range(0.0, 1.0);
+    t.option(&O::tol_worse, "tol_worse",
+             "WorseThanBest: a restart's range of recent values, per its distance above the best "
+             "of the earlier runs")
+        .range(0.0, 1.0);
     return t;
   }();
   return table;
@@ -118,6 +126,22 @@ bool bipop_small_next(std::uint64_t small_budget, std::uint64_t large_budget, bo
                       double budget_ratio) {
   const double small = static_cast<double>(small_budget), large = static_cast<double>(large_budget);
   return best_from_large ? budget_ratio * small < large : small < budget_ratio * large;
+}
+
+SmallRun draw_small_run(Rng& rng, std::size_t lambda_default, std::size_t lambda_large,
+                        double sigma0, double global_share) {
+  // Both uniforms are drawn whatever the share, and the share's own only when it is positive, so
+  // that global_share = 0 draws the numbers Hansen 2009's rule alone would.
+  const double u = rng.uniform(), u_sigma = rng.uniform();
+  if (global_share > 0.0 && rng.uniform() < global_share) return {lambda_default, sigma0};
+  const double ratio = double(lambda_large) / double(lambda_default);
+  const auto lambda =
+      static_cast<std::size_t>(std::floor(double(lambda_default) * std::pow(ratio, u * u)));
+  return {std::max(lambda_default, lambda), sigma0 * std::pow(10.0, -2.0 * u_sigma)};
+}
+
+bool worse_than_best(double run_low, double range, double earlier_best, double tol_worse) {
+  return run_low > earlier_best && range < tol_worse * (run_low - earlier_best);
 }
 
 namespace {
@@ -227,8 +251,10 @@ class Run {
   }
 
   // The rule that stopped the run. `sigma` is the initial step size (scaled units); a positive
-  // max_evaluations stops the run once it has used that many. Lets StopRequested pass.
-  std::string_view minimize(double sigma, std::uint64_t max_evaluations) {
+  // max_evaluations stops the run once it has used that many; `earlier_best` is the best value of
+  // the earlier runs (infinity for the first), for WorseThanBest. Lets StopRequested pass.
+  std::string_view minimize(double sigma, std::uint64_t max_evaluations, double earlier_best) {
+    earlier_best_ = earlier_best;
     sigma_ = sigma_start_ = sigma;
     const std::uint64_t first_evaluation = evaluator_.evaluations();
     start();
@@ -366,16 +392,25 @@ class Run {
       selected_.col(terms++) = y_.col(k);
       weight_sum += p_.weights[i];
     }
-    if (options_.active)
+    // ||C^-1/2 y||^2 is ||z||^2 while B and D are those of the current C; after a postponed
+    // decomposition it comes from a Cholesky factor of the current C (see factorize()).
+    if (options_.active) {
+      bool tried = false, factorized = false;
       for (std::size_t i = p_.mu; i < p_.lambda; ++i) {
         const double w = p_.negative_weights[i - p_.mu];
         if (w == 0.0) continue;
         const auto k = static_cast<Eigen::Index>(order_[i]);
-        coefficients_[static_cast<std::size_t>(terms)] =
-            p_.c_mu * w * double(n_) / z_.col(k).squaredNorm();
+        if (since_eigen_ > 0 && !tried) {
+          tried = true;
+          factorized = factorize();
+        }
+        const double norm_squared =
+            factorized ? mahalanobis_squared(y_.col(k)) : z_.col(k).squaredNorm();
+        coefficients_[static_cast<std::size_t>(terms)] = p_.c_mu * w * double(n_) / norm_squared;
         selected_.col(terms++) = y_.col(k);
         weight_sum += w;
       }
+    }
     mean_ += sigma_ * yw;  // eqs. (41)-(42), c_m = 1
     const double cs = p_.c_sigma, cc = p_.c_c;
     ps_ = (1.0 - cs) * ps_ + std::sqrt(cs * (2.0 - cs) * p_.mueff) * (b_ * zw);  // eq. (43)
@@ -404,6 +439,43 @@ class Run {
     const std::size_t flat = static_cast<std::size_t>(std::ceil(0.7 * double(p_.lambda))) - 1;
     if (values_[order_[0]] == values_[order_[flat]]) sigma_ *= std::exp(0.2 + cs / p_.d_sigma);
     if (penalty()) adapt_penalty();
+  }
+
+  // The lower Cholesky factor L of C (L L^T = C) into chol_, column by column in a fixed order
+  // (no blocking that depends on the CPU, see sample()); false if C is not positive definite.
+  // It gives the active update ||C^-1/2 y||^2 of the current C between decompositions (the
+  // header says why that matters).
+  bool factorize() {
+    const Eigen::Index n = c_.rows();
+    chol_.setZero(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      double diagonal = c_(j, j);
+      for (Eigen::Index k = 0; k < j; ++k)
+        diagonal -= chol_(j, k) * chol_(j, k);
+      if (!(diagonal > 0.0)) return false;
+      chol_(j, j) = std::sqrt(diagonal);
+      for (Eigen::Index i = j + 1; i < n; ++i) {
+        double sum = c_(i, j);
+        for (Eigen::Index k = 0; k < j; ++k)
+          sum -= chol_(i, k) * chol_(j, k);
+        chol_(i, j) = sum / chol_(j, j);
+      }
+    }
+    return true;
+  }
+
+  // y^T C^-1 y = ||L^-1 y||^2 by forward substitution with the factor of factorize().
+  double mahalanobis_squared(const Eigen::Ref<const VectorXd>& y) {
+    const Eigen::Index n = chol_.rows();
+    double sum_squares = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double v = y(i);
+      for (Eigen::Index k = 0; k < i; ++k)
+        v -= chol_(i, k) * solved_(k);
+      solved_(i) = v / chol_(i, i);
+      sum_squares += solved_(i) * solved_(i);
+    }
+    return sum_squares;
   }
 
   // The box penalty of Hansen et al. 2009 (IEEE TEC 13(1), "A method for handling uncertainty in
@@ -472,7 +544,11 @@ class Run {
     const auto [low, high] = std::minmax_element(recent_best_.begin(), recent_best_.end());
     if (generation_ >= p_.history_length && *high - *low < options_.tol_hist_fun)
       return "TolHistFun";
-    if (std::max(*high, worst) - std::min(*low, best) < options_.tol_fun) return "TolFun";
+    const double low_value = std::min(*low, best), range = std::max(*high, worst) - low_value;
+    if (range < options_.tol_fun) return "TolFun";
+    if (generation_ >= p_.history_length &&
+        cmaes::worse_than_best(low_value, range, earlier_best_, options_.tol_worse))
+      return "WorseThanBest";
 
     const double tol_x = options_.tol_x * options_.sigma0;
     bool small_x = true, coordinate_without_effect = false;
@@ -521,10 +597,13 @@ class Run {
   NormalSampler& normal_;
   std::vector<double> lower_, width_;
   double sigma_ = 0.0, sigma_start_ = 0.0;
+  double earlier_best_ = std::numeric_limits<double>::infinity();
   VectorXd mean_, ps_, pc_;
   MatrixXd c_, b_;
   VectorXd d_;
   MatrixXd bd_, z_, y_, selected_;
+  MatrixXd chol_;  // the Cholesky factor of C after a postponed decomposition (factorize())
+  VectorXd solved_ = VectorXd(n_);  // L^-1 y in mahalanobis_squared()
   Eigen::SelfAdjointEigenSolver<MatrixXd> eigen_;
   std::size_t generation_ = 0, since_eigen_ = 0;
   std::vector<double> points_, values_;
@@ -549,7 +628,7 @@ std::optional<std::string> Cmaes::precheck(std::size_t dimension) const {
       cmaes::make_parameters(dimension, static_cast<std::size_t>(options_.lambda),
                              options_.lazy_gap)
           .lambda);
-  const double bytes = 8.0 * (5 * n * n + 3 * lambda * n);
+  const double bytes = 8.0 * (6 * n * n + 3 * lambda * n);
   return memory_precheck(id(), "the dimension",
                          std::to_string(dimension) + " (lambda " + format_real(lambda) + ")",
                          bytes);
@@ -580,12 +659,10 @@ std::string Cmaes::minimize(Evaluator& evaluator, std::uint64_t seed) const {
     } else if (restart > 0 && options_.restarts == CmaesRestarts::bipop) {
       if (cmaes::bipop_small_next(small_budget, large_budget, best_from_large,
                                   options_.budget_ratio)) {
-        const double u = rng.uniform(), u_sigma = rng.uniform();
-        const double ratio = double(grown(large_runs)) / double(lambda_default);
-        lambda = std::max(
-            lambda_default,
-            static_cast<std::size_t>(std::floor(double(lambda_default) * std::pow(ratio, u * u))));
-        sigma = options_.sigma0 * std::pow(10.0, -2.0 * u_sigma);
+        const cmaes::SmallRun small_run = cmaes::draw_small_run(
+            rng, lambda_default, grown(large_runs), options_.sigma0, options_.global_share);
+        lambda = small_run.lambda;
+        sigma = small_run.sigma;
         max_evaluations = std::max<std::uint64_t>(1, large_budget / 2);
       } else {
         small = false;
@@ -596,7 +673,7 @@ std::string Cmaes::minimize(Evaluator& evaluator, std::uint64_t seed) const {
     const double best_before =
         evaluator.has_best() ? evaluator.best_f() : std::numeric_limits<double>::infinity();
     Run run(options_, evaluator, lambda, rng, normal);
-    const std::string_view rule = run.minimize(sigma, max_evaluations);
+    const std::string_view rule = run.minimize(sigma, max_evaluations, best_before);
     (small ? small_budget : large_budget) += evaluator.evaluations() - before;
     if (evaluator.has_best() && evaluator.best_f() < best_before) best_from_large = !small;
     if (options_.restarts == CmaesRestarts::none)

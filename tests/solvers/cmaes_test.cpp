@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include <gfo/problems/registry.hpp>
@@ -177,6 +178,86 @@ TEST(CmaesBipop, TheRegimeWithFewerEvaluationsRunsNextAndTheBestOneGetsMore) {
   EXPECT_FALSE(cmaes::bipop_small_next(11000, 5000, false, 2.0));
 }
 
+TEST(CmaesBipop, ASmallRunIsHansensDrawOrAtTheGlobalShareADefaultRun) {
+  // Hansen 2009: lambda = floor(lambda_def (lambda_large / lambda_def)^(U^2)) and sigma =
+  // sigma0 10^(-2 U'), so the medians are lambda_def ratio^(1/4) and sigma0 / 10; with
+  // global_share a run is (lambda_def, sigma0) instead with that probability.
+  constexpr int kDraws = 20000;
+  for (const double share : {0.0, 0.5, 1.0}) {
+    Rng rng(11);
+    std::vector<double> lambdas, sigmas;
+    int defaults = 0;
+    for (int i = 0; i < kDraws; ++i) {
+      const cmaes::SmallRun run = cmaes::draw_small_run(rng, 10, 1280, 0.2, share);
+      ASSERT_GE(run.lambda, 10u);
+      ASSERT_LE(run.lambda, 1280u);
+      ASSERT_GT(run.sigma, 0.2 / 100);
+      ASSERT_LE(run.sigma, 0.2);
+      if (run.lambda == 10 && run.sigma == 0.2) {
+        ++defaults;
+      } else {
+        lambdas.push_back(double(run.lambda));
+        sigmas.push_back(run.sigma);
+      }
+    }
+    // Three standard deviations of a binomial share.
+    EXPECT_NEAR(double(defaults) / kDraws, share, 3 * std::sqrt(0.25 / kDraws)) << share;
+    if (share == 1.0) continue;
+    EXPECT_NEAR(median(sigmas), 0.02, 0.02 * 0.05) << share;
+    EXPECT_NEAR(median(lambdas), std::floor(10 * std::pow(128.0, 0.25)), 1.0) << share;
+  }
+}
+
+TEST(CmaesStopRules, WorseThanBestIsTolFunRelativeToTheDistanceAboveTheEarlierBest) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(cmaes::worse_than_best(5.0, 1e-9, inf, 0.01));    // the first run: nothing earlier
+  EXPECT_FALSE(cmaes::worse_than_best(5.0, 1e-9, 5.0, 0.01));    // as good as the earlier best
+  EXPECT_FALSE(cmaes::worse_than_best(4.0, 1e-9, 5.0, 0.01));    // better
+  EXPECT_TRUE(cmaes::worse_than_best(6.0, 0.0099, 5.0, 0.01));   // settled 1 above, spread 0.0099
+  EXPECT_FALSE(cmaes::worse_than_best(6.0, 0.0101, 5.0, 0.01));  // still spread over 1 / 100 of it
+  EXPECT_FALSE(cmaes::worse_than_best(6.0, 0.0, 5.0, 0.0));      // tol_worse = 0: never
+}
+
+TEST(Cmaes, ARestartThatSettlesAboveTheBestSoFarEndsEarly) {
+  // Gallagher's 101 peaks (BBOB f21) in 10-D: most restarts converge to a peak below the best one
+  // found so far. A run ends by WorseThanBest once its recent values span less than tol_worse of
+  // their distance above that best, instead of converging to TolHistFun's 1e-12.
+  const Problem problem = make_problem("bbob-f21-10:instance=3");
+  const ParameterMap fixed = {
+      {"restarts", "ipop"}, {"population_increase", "1"}, {"max_restarts", "12"}};
+  ParameterMap converging = fixed;
+  converging["tol_worse"] = "0";
+  std::uint64_t with_rule = 0, without_rule = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const RunResult early = run(problem, fixed, 1000000, seed);
+    const RunResult late = run(problem, converging, 1000000, seed);
+    EXPECT_EQ(late.message.find("WorseThanBest"), std::string::npos) << late.message;
+    with_rule += early.evaluations;
+    without_rule += late.evaluations;
+  }
+  // Thirteen runs of about 2700 evaluations each without the rule; the worse ones take about 1000.
+  EXPECT_LT(double(with_rule), 0.7 * double(without_rule)) << with_rule << " " << without_rule;
+}
+
+TEST(Cmaes, TheActiveUpdateKeepsTheCovariancePositiveDefiniteBetweenDecompositions) {
+  // The negative terms of the active update are bounded through n / ||C^-1/2 y||^2, which keeps C
+  // positive definite only with the C^-1/2 of the C they update. Between two eigendecompositions
+  // (every 4th generation here) ||z||^2 is that of an older C; with it, C lost positive
+  // definiteness and 6 of these 8 runs on BBOB's f4 (Bueche-Rastrigin) in 3-D ended by
+  // ConditionCov within 35 to 455 evaluations. Now every one converges (by TolHistFun, after
+  // about a thousand), with postponed decompositions and with one every generation alike.
+  const Problem problem = make_problem("bbob-f4-3:instance=5");
+  ASSERT_GT(cmaes::make_parameters(3, 0, CmaesOptions{}.lazy_gap).eigen_gap, 1u);
+  for (const std::string lazy_gap : {"2", "0"})
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      const RunResult result = run(
+          problem, {{"restarts", "none"}, {"sigma0", "0.3"}, {"lazy_gap", lazy_gap}}, 100000, seed);
+      EXPECT_EQ(result.message.find("ConditionCov"), std::string::npos)
+          << "lazy_gap " << lazy_gap << ", seed " << seed << ": " << result.message;
+      EXPECT_GT(result.evaluations, 500u) << result.message;
+    }
+}
+
 TEST(CmaesOptions, RefusesBadValuesByName) {
   for (const auto& [name, value] :
        std::vector<std::pair<std::string, std::string>>{{"restarts", "sometimes"},
@@ -185,7 +266,9 @@ TEST(CmaesOptions, RefusesBadValuesByName) {
                                                         {"population_increase", "0.5"},
                                                         {"max_restarts", "-2"},
                                                         {"tol_fun", "-1"},
-                                                        {"max_condition", "0.5"}}) {
+                                                        {"max_condition", "0.5"},
+                                                        {"global_share", "1.5"},
+                                                        {"tol_worse", "-0.1"}}) {
     try {
       make_solver("cmaes", {{name, value}});
       ADD_FAILURE() << name << "=" << value << " accepted";
@@ -328,15 +411,15 @@ TEST(Cmaes, MaxRestartsEndsTheRunAfterThatManyRestarts) {
   EXPECT_NE(result.message.find("after 2 restarts"), std::string::npos) << result.message;
 }
 
-// The first run's n x n matrices (five of them) and lambda x n samples pass 4 GiB between
-// n = 10352 and 10353 (lambda = 4 + floor(3 ln n) = 31); at n = 100000 the run used to end in a
+// The first run's n x n matrices (six of them) and lambda x n samples pass 4 GiB between
+// n = 9451 and 9452 (lambda = 4 + floor(3 ln n) = 31); at n = 100000 the run used to end in a
 // bare std::bad_alloc after allocating for seconds.
 TEST(Cmaes, PrecheckRefusesAWorkingSetAbove4GiB) {
   const auto solver = make_solver("cmaes");
-  EXPECT_FALSE(solver->precheck(10352).has_value());
-  const auto refusal = solver->precheck(10353);
+  EXPECT_FALSE(solver->precheck(9451).has_value());
+  const auto refusal = solver->precheck(9452);
   ASSERT_TRUE(refusal.has_value());
-  EXPECT_NE(refusal->find("cmaes: the dimension is 10353 (lambda 31)"), std::string::npos)
+  EXPECT_NE(refusal->find("cmaes: the dimension is 9452 (lambda 31)"), std::string::npos)
       << *refusal;
   const RunResult result = run(make_problem("sphere-100000"), {}, 3, 1);
   EXPECT_EQ(result.termination, Termination::failed);
@@ -416,9 +499,13 @@ TEST(Cmaes, ShowingItsStateChangesNothingAndTheCovarianceIsPositiveDefinite) {
         }
       }
   }
-  // The last generation may be cut short by the budget: no state follows it.
+  // The last generation may be cut short by the budget: no state follows it. After the last
+  // state come at most a new run's start points and part of its first generation, each at most
+  // twice the last generation's lambda (IPOP doubles it).
   EXPECT_LE(states.back().evaluations, shown.evaluations);
-  EXPECT_GT(states.back().evaluations + 20, shown.evaluations);
+  const std::uint64_t last_lambda =
+      states.back().evaluations - states[states.size() - 2].evaluations;
+  EXPECT_LT(shown.evaluations - states.back().evaluations, 4 * last_lambda);
 }
 
 }  // namespace

@@ -14,7 +14,13 @@
 // the lambda - mu worst samples enter with the negative weights w_i ~ ln((lambda + 1) / 2) - ln i,
 // scaled so that their magnitudes sum to min(1 + c_1 / c_mu, 1 + 2 mueff^- / (mueff + 2),
 // (1 - c_1 - c_mu) / (n c_mu)), each times n / ||C^-1/2 y_i||^2, and C decays by
-// c_mu sum_i w_i instead of c_mu. Why on: on BBOB in 10-D (instances 1-5, 1e5 * D) aRT at 1e-8
+// c_mu sum_i w_i instead of c_mu. The last of the three bounds keeps C positive definite only
+// with the C^-1/2 of the C being updated: ||z_i||^2 is that while B and D are current; after a
+// postponed decomposition (below) ||C^-1/2 y_i||^2 comes from a Cholesky factor of the current C
+// (O(n^3 / 6), in a fixed order). With ||z_i||^2 of an older C, C lost positive definiteness:
+// on BBOB's f4 in 3-D (a decomposition every 4th generation) 6 of 8 single runs ended by
+// ConditionCov within 35 to 455 evaluations, and restarts were wasted in every dimension.
+// Why on: on BBOB in 10-D (instances 1-5, 1e5 * D) aRT at 1e-8
 // falls by 1.2-1.9x on f10-f12, f16, f17, f19, f20 and f22 (f11 2.81e3 against 5.41e3, f17 2.73e4
 // against 4.32e4) and the share of pairs solved on f3, f10-f12, f15-f17, f19-f23 goes from 91.3 %
 // to 93.8 %; it is slower on f15 (1.31e5 against 1.05e5) and f21 (6.9e4 against 4.5e4).
@@ -31,7 +37,9 @@
 // evaluations; 30 % on sphere-10); with 2 it takes 39 % (16 % on sphere-10), and the
 // evaluations to 1e-8 on a 40-D ellipsoid of condition 1e6 stay the same within 2 % (seeds 1-3:
 // 65850, 64845, 66675 with 0.1; 65580, 66780, 67515 with 2). In 10-D the default decomposes
-// every 5 generations for lambda = 10.
+// every 5 generations for lambda = 10. The Cholesky factor of the generations in between costs
+// less than a decomposition: on rosenbrock-40 (20000 evaluations, one run, twice) the solver took
+// 0.08-0.10 s with it, 0.23-0.26 s with a decomposition every generation (lazy_gap 0.1).
 // A flat generation (the best value equal to the ceil(0.7 lambda)-th) multiplies sigma by
 // exp(0.2 + c_sigma / d_sigma), as the tutorial's purecmaes.m does.
 //
@@ -86,6 +94,17 @@
 //                  is below `tol_hist_fun` (needs that many generations);
 //   TolFun         the range of this generation's values and of those best values (as many as
 //                  there are) is below `tol_fun`;
+//   WorseThanBest  (restarts only) the values of TolFun's range span less than `tol_worse`
+//                  times the distance of their lowest above the best value of the earlier
+//                  runs, after TolHistFun's generations: the run has settled in a basin that is
+//                  not going to beat them. It is TolFun relative to that distance; TolFun alone
+//                  (1e-12) would first converge the run to the bottom of its basin, about two
+//                  thirds of such a run. Why 0.01: on BBOB (as for the restarts below) the
+//                  shares are 0.9853, 0.9579, 0.9192, 0.8872 without the rule (tol_worse 0)
+//                  against 0.9854, 0.9681, 0.9278, 0.8966, and aRT at 1e-8 in 10-D (seeds 1-3)
+//                  f21 8.5e4, 5.3e4, 8.5e4 against 1.9e4, 7.9e4, 4.8e4, f17 3.5e4, 3.4e4, 3.5e4
+//                  against 3.4e4, 3.0e4, 3.2e4; on f21 in 10-D (seeds 1-8, an earlier version)
+//                  0.1 stopped too soon (6.9e4), 0.001 was as 0.01 (4.8e4 and 4.9e4);
 //   TolX           sigma sqrt(C_jj) and sigma |p_c,j| are below `tol_x` * sigma0 for every j
 //                  (default 1e-15, not Hansen 2009's 1e-12: in these scaled units 1e-12 sigma0
 //                  is 2e-11 on ackley-10's box [-32.768, 32.768], where every run then stopped
@@ -109,29 +128,37 @@
 // it, with the budget rule of Loshchilov's NBIPOP-aCMA-ES, 2013): after the first run (default
 // lambda, accounted to the small regime), the regime that has used less than its share of the
 // evaluations so far runs next: the regime whose run found the best value so far may use
-// `budget_ratio` (default 2) times the evaluations of the other (budget_ratio = 1 is Hansen 2009:
-// the regime with fewer evaluations runs). Why 2: on BBOB in 10-D (f3, f10-f12, f15-f17, f19-f23,
-// instances 1-5) the share of pairs solved is 93.8 % against 89.1 % with 1, with aRT at 1e-8 lower
-// on f19 to f23 (f21 6.9e4 against 1.45e5, f22 4.6e4 against 1.06e5); f16 and f17 are 1.1-1.3x
-// slower (8.7e4 against 7.0e4). Large: lambda = lambda_def * increase^k at the k-th
-// large run, sigma0; small: lambda = floor(lambda_def (lambda_last_large / lambda_def)^(U^2)),
-// sigma = sigma0 * 10^(-2 U') (U, U' uniform in [0, 1]), at most the SmallBudget above. The
-// population grows at most `max_increases` times (Hansen 2009: 9 restarts, up to 512 lambda_def
-// for a factor 2); later large runs keep that size. With `max_restarts` = -1 (the default) the
-// restarts go on until the evaluator's budget, target or time limit ends the run; otherwise the
-// solver returns after that many restarts (small and large ones alike), saying which rule
-// stopped the last run.
+// `budget_ratio` (default 3) times the evaluations of the other (budget_ratio = 1 is Hansen 2009:
+// the regime with fewer evaluations runs; NBIPOP's is 2). Large: lambda = lambda_def *
+// increase^k at the k-th large run, sigma0; small: with probability `global_share` (default
+// 0.5) lambda_def and sigma0, a restart like pagmo's, otherwise Hansen 2009's draw,
+// lambda = floor(lambda_def (lambda_last_large / lambda_def)^(U^2)),
+// sigma = sigma0 * 10^(-2 U') (U, U' uniform in [0, 1]); either at most the SmallBudget above.
+// Why these: on BBOB (COCO's protocol, f1-f24, instances 1-15, 1e5 * D evaluations, campaign
+// seeds 1-3), the share of (function, target) pairs solved in 2, 3, 5 and 10-D is 0.9854,
+// 0.9681, 0.9278, 0.8966 with this version's defaults; with budget_ratio 2 0.9846, 0.9627,
+// 0.9287, 0.8905, with 4 0.9884, 0.9633, 0.9221, 0.8919; with global_share 0 (Hansen's draw
+// alone) 0.9848, 0.9516, 0.9204, 0.8922, with 0.25 0.9840, 0.9553, 0.9244, 0.8947, with 0.75
+// 0.9887, 0.9619, 0.9288, 0.8931. The default population from sigma0 solves the functions of weak
+// global structure by many cheap restarts from far apart (Bueche-Rastrigin's f4 in 3-D, f24 in
+// 2-D, Gallagher's f21), Hansen's draw of larger lambda and mostly smaller sigma (median
+// sigma0 / 10) is what Katsuura's f23 needs (10-D, seed 1, in earlier measurements with a
+// decomposition every generation and no global runs: 15 of 15 trials solved, against 5 with
+// sigma0 10^(-U'), 10 with lambda_def and 0 with lambda_def and sigma0 only), and the large
+// regime f15-f20. The population grows at most `max_increases` times (Hansen 2009: 9 restarts,
+// up to 512 lambda_def for a factor 2); later large runs keep that size. With `max_restarts` =
+// -1 (the default) the restarts go on until the evaluator's budget, target or time limit ends
+// the run; otherwise the solver returns after that many restarts (small and large ones alike),
+// saying which rule stopped the last run.
 //
 // Measured with the defaults (`gfobench solve --budget 100000 --seed S`, S = 1..11, median best,
-// worst in parentheses): robot-apr20-case1..3 1.9e-12 (5.8e-9), 3.0e-12 (7.7e-7), 2.9e-12
-// (5.6e-8) N; case 4 46.09305941 N, the best known value, in 8 of 11 trials (worst 46.09311);
-// rosenbrock-10 1.4e-15 (2.4e-15); ackley-10 8.9e-14 (1.1e-13); rastrigin-10 2.7e-14, 6 of 11
-// below 1e-8 (3 of 11 with the seeds of campaigns/peers.toml; the others 0.0027 and 0.99: BIPOP
-// leaves the large populations Rastrigin needs a share of the budget only; with budget_ratio = 1 5
-// of 11, with sigma0 = 0.3 4 of 11). The earlier version (transform, no active update, one uniform
-// start, budget_ratio 1, sigma0 0.3) had rastrigin-10 at 0.99 (3 of 11) and cases 1-3
-// at 1.8e-12, 1.2e-12, 1.5e-12 N (every trial below 1e-10 N). BBOB's figures with the defaults,
-// against pagmo's CMA-ES and BBOB-2009's best: the README's BBOB section.
+// worst in parentheses): robot-apr20-case1..3 2.1e-12 (3.8e-10), 2.3e-12 (1.6e-9), 2.5e-12
+// (1.2e-7) N; case 4 46.09305941 N, the best known value, in 11 of 11 trials; rosenbrock-10
+// 8.4e-16 (1.3e-15); ackley-10 7.9e-14 (1.3e-13); rastrigin-10 6.3e-13, 8 of 11 below 1e-8 (the
+// others 1.9e-6, 0.99, 0.99). The version before WorseThanBest, global_share and the Cholesky
+// factor (budget_ratio 2) had cases 1-3 at 1.9e-12 (5.8e-9), 3.0e-12 (7.7e-7), 2.9e-12 (5.6e-8)
+// N, case 4 in 8 of 11 and rastrigin-10 at 2.7e-14, 6 of 11 below 1e-8. BBOB's figures with
+// the defaults, against pagmo's CMA-ES and BBOB-2009's best: the README's BBOB section.
 //
 // All randomness comes from one gfo::Rng (standard normals by Marsaglia's polar method), the
 // linear algebra is Eigen's without threads: the same seed gives the same run, bit for bit.
@@ -142,6 +169,7 @@
 #include <string>
 #include <vector>
 
+#include <gfo/solvers/random.hpp>
 #include <gfo/solvers/solver.hpp>
 
 namespace gfo {
@@ -170,7 +198,9 @@ struct CmaesOptions {
   CmaesBox box = CmaesBox::penalty;  // box handling: repair plus adaptive penalty, or transform
   bool active = true;                // active (negative-weight) covariance update
   long long start_points = 0;        // uniform points whose best is a run's mean; 0: lambda
-  double budget_ratio = 2.0;         // BIPOP: budget of the regime that found the best, per other
+  double budget_ratio = 3.0;         // BIPOP: budget of the regime that found the best, per other
+  double global_share = 0.5;         // BIPOP: small runs at the default lambda and sigma0
+  double tol_worse = 0.01;           // WorseThanBest: recent range per distance above earlier best
 
   // Names, rules and meanings of the fields (options.hpp).
   static const OptionTable<CmaesOptions>& table();
@@ -184,8 +214,8 @@ class Cmaes final : public Solver {
   using Options = CmaesOptions;
   explicit Cmaes(const Options& options = {});
   std::string minimize(Evaluator& evaluator, std::uint64_t seed) const override;
-  // The first run's working set is capped: its n x n matrices (C, B, B D and the
-  // eigensolver's two) and the lambda x n samples.
+  // The first run's working set is capped: its n x n matrices (C, B, B D, the eigensolver's two
+  // and C's Cholesky factor) and the lambda x n samples.
   std::optional<std::string> precheck(std::size_t dimension) const override;
 
  private:
@@ -226,6 +256,21 @@ inline constexpr double kBoundMargin = 0.05;  // a of the transformation, in box
 // each, `best_from_large` whether the best value so far came from a large-population run.
 bool bipop_small_next(std::uint64_t small_budget, std::uint64_t large_budget, bool best_from_large,
                       double budget_ratio);
+
+// A small-population run of BIPOP (see the header): with probability global_share the default
+// lambda and sigma0; otherwise Hansen 2009's lambda = floor(lambda_default (lambda_large /
+// lambda_default)^(U^2)), at least lambda_default, and sigma = sigma0 10^(-2 U').
+struct SmallRun {
+  std::size_t lambda = 0;
+  double sigma = 0.0;
+};
+SmallRun draw_small_run(Rng& rng, std::size_t lambda_default, std::size_t lambda_large,
+                        double sigma0, double global_share);
+
+// WorseThanBest (see the header): whether a run whose lowest recent value is run_low, with
+// `range` the span of its recent values, has settled at least 1 / tol_worse times that span
+// above earlier_best, the best value of the earlier runs.
+bool worse_than_best(double run_low, double range, double earlier_best, double tol_worse);
 
 // T(y) of the header comment: in [0, 1] for every finite y.
 double to_unit_box(double y);
