@@ -219,7 +219,7 @@ TEST(CmaesStopRules, WorseThanBestIsTolFunRelativeToTheDistanceAboveTheEarlierBe
 }
 
 TEST(Cmaes, ARestartThatSettlesAboveTheBestSoFarEndsEarly) {
-  // Gallagher's 101 peaks (BBOB f21) in 10-D: most restarts converge to a peak below the best one
+  // Gallagher's 101 peaks (BBOB f21) in 10-D: most restarts converge to a peak worse than the one
   // found so far. A run ends by WorseThanBest once its recent values span less than tol_worse of
   // their distance above that best, instead of converging to TolHistFun's 1e-12.
   const Problem problem = make_problem("bbob-f21-10:instance=3");
