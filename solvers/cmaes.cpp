@@ -395,15 +395,13 @@ class Run {
     // ||C^-1/2 y||^2 is ||z||^2 while B and D are those of the current C; after a postponed
     // decomposition it comes from a Cholesky factor of the current C (see factorize()).
     if (options_.active) {
-      bool tried = false, factorized = false;
+      const bool any_negative = std::any_of(p_.negative_weights.begin(), p_.negative_weights.end(),
+                                            [](double w) { return w != 0.0; });
+      const bool factorized = any_negative && since_eigen_ > 0 && factorize();
       for (std::size_t i = p_.mu; i < p_.lambda; ++i) {
         const double w = p_.negative_weights[i - p_.mu];
         if (w == 0.0) continue;
         const auto k = static_cast<Eigen::Index>(order_[i]);
-        if (since_eigen_ > 0 && !tried) {
-          tried = true;
-          factorized = factorize();
-        }
         const double norm_squared =
             factorized ? mahalanobis_squared(y_.col(k)) : z_.col(k).squaredNorm();
         coefficients_[static_cast<std::size_t>(terms)] = p_.c_mu * w * double(n_) / norm_squared;
