@@ -39,7 +39,12 @@
 // 65850, 64845, 66675 with 0.1; 65580, 66780, 67515 with 2). In 10-D the default decomposes
 // every 5 generations for lambda = 10. The Cholesky factor of the generations in between costs
 // less than a decomposition: on rosenbrock-40 (20000 evaluations, one run, twice) the solver took
-// 0.08-0.10 s with it, 0.23-0.26 s with a decomposition every generation (lazy_gap 0.1).
+// 0.08-0.10 s with it, 0.23-0.26 s with a decomposition every generation (lazy_gap 0.1). Nor
+// does the fresher B help on BBOB: in 10-D (COCO's protocol as for the restarts below, seeds 1-3)
+// a decomposition every generation (lazy_gap 0.5 or 0.1, the same there) solves 0.8940, 0.8849,
+// 0.8861 of the pairs against 0.8984, 0.8963, 0.8950, with f17 faster (aRT at 1e-8 3.0e4,
+// 2.8e4, 3.1e4 against 3.4e4, 3.0e4, 3.2e4) and f19 slower (8 to 12 of 15 trials solved
+// against 11 to 13).
 // A flat generation (the best value equal to the ceil(0.7 lambda)-th) multiplies sigma by
 // exp(0.2 + c_sigma / d_sigma), as the tutorial's purecmaes.m does.
 //
@@ -85,7 +90,12 @@
 // against 7.0e4, f22 1.04e5 against 2.06e5, f16 6.15e4 against 6.87e4 (instances 1-8), f19
 // 7.9e5 against 9.4e5; slower on f7, f17, f18, f20 (f17 3.46e4 against 2.73e4). Why lambda points:
 // on BBOB f21 (Gallagher's 101 peaks) in 5-D, aRT at 1e-8 fell from 4.48e4 to 1.04e4 with the other
-// changes of this version; the cost is one generation a run.
+// changes of this version; the cost is one generation a run. With one uniform point
+// (start_points = 1) BBOB in 10-D (seeds 1-3 as for the restarts below) solves 0.8926, 0.8858,
+// 0.8842 of the pairs against 0.8984, 0.8963, 0.8950: f16, f17 and f20 are faster (f17's aRT at
+// 1e-8 3.0e4 against 3.2e4 on average), f19 and f22 lose trials (f22 12 to 14 of 15 solved
+// against 15); one point for the large runs only gives 0.8832, 0.8875, 0.8791, for the small
+// runs only 0.8867, 0.8893, 0.8888.
 //
 // Stop rules of one run (Auger and Hansen 2005, "A restart CMA evolution strategy with
 // increasing population size", CEC 2005; Hansen 2009, "Benchmarking a BI-population CMA-ES on
@@ -118,7 +128,10 @@
 //                  most 20000), the median of the 20 newest best values and that of the 20
 //                  newest median values are no better than those of the 20 oldest;
 //   TolUpSigma     sigma / (the run's initial sigma) > `tol_up_sigma` * sqrt(largest
-//                  eigenvalue of C), or a sample is not finite;
+//                  eigenvalue of C), or a sample is not finite. It ends the large runs that
+//                  creep on BBOB's f19 (sigma grows while C shrinks): in 10-D (seeds 1-3 as
+//                  for the restarts below) 13, 11, 12 of 15 trials are solved with 1e20,
+//                  8, 6, 6 without the rule (1e300), 9, 9, 12 with 1e10 and 3, 1, 2 with 1e5;
 //   SmallBudget    (BIPOP's small-population runs only) the run has used half of the
 //                  evaluations spent so far in the large-population regime (pycma's fmin rule).
 //
@@ -146,10 +159,15 @@
 // decomposition every generation and no global runs: 15 of 15 trials solved, against 5 with
 // sigma0 10^(-U'), 10 with lambda_def and 0 with lambda_def and sigma0 only), and the large
 // regime f15-f20. The population grows at most `max_increases` times (Hansen 2009: 9 restarts,
-// up to 512 lambda_def for a factor 2); later large runs keep that size. With `max_restarts` =
-// -1 (the default) the restarts go on until the evaluator's budget, target or time limit ends
-// the run; otherwise the solver returns after that many restarts (small and large ones alike),
-// saying which rule stopped the last run.
+// up to 512 lambda_def for a factor 2); later large runs keep that size. Why a factor 2: with 3
+// (and at most 6 increases, a largest population of the same order) the large runs of f19 and
+// f20 reach lambda 810 sooner and 10-D gains (0.9026, 0.9009, 0.8945, f17's aRT at 1e-8 2.4e4,
+// 2.6e4, 3.1e4), but 2, 3 and 5-D lose (means 0.9821, 0.9575, 0.9219 against 0.9854, 0.9681,
+// 0.9278: f3, f4 and f24 get fewer small restarts); with 3 for the large runs and Hansen's draw
+// on the scale of a factor 2, 10-D is as with 2 (mean 0.8970) and 2-D loses (0.9820). With
+// `max_restarts` = -1 (the default) the restarts go on until the evaluator's budget, target or
+// time limit ends the run; otherwise the solver returns after that many restarts (small and
+// large ones alike), saying which rule stopped the last run.
 //
 // Measured with the defaults (`gfobench solve --budget 100000 --seed S`, S = 1..11, median best,
 // worst in parentheses): robot-apr20-case1..3 2.1e-12 (3.8e-10), 2.3e-12 (1.6e-9), 2.5e-12
