@@ -197,9 +197,10 @@ Reply Api::handle(const std::string& method, const std::string& path,
                                 "; the routes are listed in studio/README.md");
   } catch (const Refusal& refusal) {
     return error_reply(refusal.status, refusal.what());
-  } catch (const std::exception& error) {
-    return error_reply(500, std::string("internal error: ") + error.what());
   }
+  // Any other exception is a defect of the studio: answer_request (server.cpp) writes its
+  // message, which may name files of this machine, to the studio's output and replies 500
+  // without it.
 }
 
 }  // namespace gfo::studio
