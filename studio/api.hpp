@@ -29,6 +29,8 @@ class Api {
   Api(const Api&) = delete;
   Api& operator=(const Api&) = delete;
 
+  // A refusal becomes its 4xx reply; any other exception, a defect, is left to the caller
+  // (answer_request replies 500 without its message).
   Reply handle(const std::string& method, const std::string& path,
                const std::multimap<std::string, std::string>& query, const std::string& body);
 
