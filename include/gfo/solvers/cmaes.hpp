@@ -129,9 +129,9 @@
 //                  newest median values are no better than those of the 20 oldest;
 //   TolUpSigma     sigma / (the run's initial sigma) > `tol_up_sigma` * sqrt(largest
 //                  eigenvalue of C), or a sample is not finite. It ends the large runs that
-//                  creep on BBOB's f19 (sigma grows while C shrinks): in 10-D (seeds 1-3 as
-//                  for the restarts below) 13, 11, 12 of 15 trials are solved with 1e20,
-//                  8, 6, 6 without the rule (1e300), 9, 9, 12 with 1e10 and 3, 1, 2 with 1e5;
+//                  creep on BBOB's f19 (sigma grows while C shrinks): in 10-D (campaign
+//                  seeds 1-8 as for the restarts below, 120 trials) 81 are solved with 1e20
+//                  and with 1e10, 45 without the rule (1e300) and 18 with 1e5;
 //   SmallBudget    (BIPOP's small-population runs only) the run has used half of the
 //                  evaluations spent so far in the large-population regime (pycma's fmin rule).
 //
@@ -159,12 +159,19 @@
 // decomposition every generation and no global runs: 15 of 15 trials solved, against 5 with
 // sigma0 10^(-U'), 10 with lambda_def and 0 with lambda_def and sigma0 only), and the large
 // regime f15-f20. The population grows at most `max_increases` times (Hansen 2009: 9 restarts,
-// up to 512 lambda_def for a factor 2); later large runs keep that size. Why a factor 2: with 3
-// (and at most 6 increases, a largest population of the same order) the large runs of f19 and
-// f20 reach lambda 810 sooner and 10-D gains (0.9026, 0.9009, 0.8945, f17's aRT at 1e-8 2.4e4,
-// 2.6e4, 3.1e4), but 2, 3 and 5-D lose (means 0.9821, 0.9575, 0.9219 against 0.9854, 0.9681,
-// 0.9278: f3, f4 and f24 get fewer small restarts); with 3 for the large runs and Hansen's draw
-// on the scale of a factor 2, 10-D is as with 2 (mean 0.8970) and 2-D loses (0.9820). With
+// up to 512 lambda_def for a factor 2); later large runs keep that size. Why a factor 2 (means
+// over campaign seeds 1-8; with 2 they are 0.9866, 0.9658, 0.9237, 0.8916 in 2, 3, 5, 10-D):
+// with 3 (and at most 6 increases, a largest population of the same order) 10-D gains (0.8965:
+// f19 is solved in 109 of 120 trials against 81, mostly by lambda 810 and 2430, where a factor
+// 2 needs 1280), but 2, 3 and 5-D lose (0.9823, 0.9553, 0.9184: f3, f4 and f24 get fewer small
+// restarts); with 3 for the large runs and Hansen's draw on the scale of a factor 2 (seeds 1-3),
+// 10-D is as with 2 and 2-D loses (0.9820). Nor does the first large run skip 2 lambda_def (a
+// sequence 4, 8, 16... lambda_def): 10-D is as before (0.8919) with f16 and f17 faster (aRT at
+// 1e-8 over the 120 trials 4.2e4 and 2.2e4 against 5.2e4 and 3.0e4), 5-D gains (0.9285), but 2
+// and 3-D lose on f4 and f24 (0.9847, 0.9639). Nor do the large runs start smaller, as NIPOP's
+// (Loshchilov 2012) sigma0 / 1.6^k at the k-th (10-D, seed 1: 0.8613; with 1.25 and 1.1, seeds
+// 1-3: 0.8968, 0.8932, 0.8883 and 0.8954, 0.8859, 0.8960, each below the default's seed), or
+// wider (sigma0 0.3 for the large runs: 0.8737, seed 1; 0.25: 0.8923; 0.15: 0.8893). With
 // `max_restarts` = -1 (the default) the restarts go on until the evaluator's budget, target or
 // time limit ends the run; otherwise the solver returns after that many restarts (small and
 // large ones alike), saying which rule stopped the last run.
