@@ -150,9 +150,10 @@
 // Why these: on BBOB (COCO's protocol, f1-f24, instances 1-15, 1e5 * D evaluations, campaign
 // seeds 1-3), the share of (function, target) pairs solved in 2, 3, 5 and 10-D is 0.9854,
 // 0.9681, 0.9278, 0.8966 with this version's defaults; with budget_ratio 2 0.9846, 0.9627,
-// 0.9287, 0.8905, with 4 0.9884, 0.9633, 0.9221, 0.8919; with global_share 0 (Hansen's draw
-// alone) 0.9848, 0.9516, 0.9204, 0.8922, with 0.25 0.9840, 0.9553, 0.9244, 0.8947, with 0.75
-// 0.9887, 0.9619, 0.9288, 0.8931. The default population from sigma0 solves the functions of weak
+// 0.9287, 0.8905, with 4 0.9884, 0.9633, 0.9221, 0.8919 (with 5, 10-D over seeds 1-8: 0.8874
+// against the default's 0.8916); with global_share 0 (Hansen's draw alone) 0.9848, 0.9516,
+// 0.9204, 0.8922, with 0.25 0.9840, 0.9553, 0.9244, 0.8947, with 0.75 0.9887, 0.9619, 0.9288,
+// 0.8931. The default population from sigma0 solves the functions of weak
 // global structure by many cheap restarts from far apart (Bueche-Rastrigin's f4 in 3-D, f24 in
 // 2-D, Gallagher's f21), Hansen's draw of larger lambda and mostly smaller sigma (median
 // sigma0 / 10) is what Katsuura's f23 needs (10-D, seed 1, in earlier measurements with a
