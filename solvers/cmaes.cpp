@@ -225,6 +225,9 @@ class Run {
         evaluator_(evaluator),
         p_(cmaes::make_parameters(evaluator.dimension(), lambda, options.lazy_gap)),
         n_(p_.n),
+        negative_terms_(options.active &&
+                        std::any_of(p_.negative_weights.begin(), p_.negative_weights.end(),
+                                    [](double w) { return w != 0.0; })),
         rng_(rng),
         normal_(normal),
         mean_(n_),
@@ -394,10 +397,8 @@ class Run {
     }
     // ||C^-1/2 y||^2 is ||z||^2 while B and D are those of the current C; after a postponed
     // decomposition it comes from a Cholesky factor of the current C (see factorize()).
-    if (options_.active) {
-      const bool any_negative = std::any_of(p_.negative_weights.begin(), p_.negative_weights.end(),
-                                            [](double w) { return w != 0.0; });
-      const bool factorized = any_negative && since_eigen_ > 0 && factorize();
+    if (negative_terms_) {
+      const bool factorized = since_eigen_ > 0 && factorize();
       for (std::size_t i = p_.mu; i < p_.lambda; ++i) {
         const double w = p_.negative_weights[i - p_.mu];
         if (w == 0.0) continue;
@@ -591,6 +592,9 @@ class Run {
   Evaluator& evaluator_;
   const cmaes::Parameters p_;
   const std::size_t n_;
+  // Whether the active update has a nonzero negative weight (none when its bound is zero, as
+  // for populations large enough that c_1 + c_mu reaches 1).
+  const bool negative_terms_;
   Rng& rng_;
   NormalSampler& normal_;
   std::vector<double> lower_, width_;
