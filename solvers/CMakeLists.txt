@@ -1,6 +1,7 @@
 # The solver interface, the evaluator every solver evaluates through, the registry, the solvers.
 gfo_library(solvers
   cmaes.cpp
+  coordinate_search.cpp
   evaluator.cpp
   ga/archive.cpp
   ga/coding.cpp

@@ -15,6 +15,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <gfo/common/format.hpp>
+#include <gfo/solvers/coordinate_search.hpp>
 #include <gfo/solvers/random.hpp>
 
 namespace gfo {
@@ -67,6 +68,10 @@ const OptionTable<CmaesOptions>& CmaesOptions::table() {
              "WorseThanBest: a restart's range of recent values, per its distance above the best "
              "of the earlier runs")
         .range(0.0, 1.0);
+    t.option(&O::coordinate_search, "coordinate_search",
+             "with restarts, after the first run: a test of additive separability (2 n + 1 "
+             "evaluations) and, if it passes, one sweep of one-dimensional global searches along "
+             "the coordinates");
     return t;
   }();
   return table;
@@ -683,6 +688,17 @@ std::string Cmaes::minimize(Evaluator& evaluator, std::uint64_t seed) const {
     if (options_.max_restarts >= 0 && restart == options_.max_restarts)
       return "stopped after " + std::to_string(restart) + " restarts; the last run by " +
              std::string(rule);
+    // Its own random stream, so that the restarts draw as they would without it; its
+    // evaluations count to neither BIPOP regime.
+    if (restart == 0 && options_.coordinate_search && evaluator.has_best()) {
+      Rng test_rng(derive_seed(seed, "coordinate_search"));
+      const std::vector<double> base = evaluator.best_x();
+      const double value = evaluator.best_f();
+      if (coordinate_search::additively_separable(evaluator, base, test_rng)) {
+        std::vector<double> x = base;
+        coordinate_search::search(evaluator, x, value);
+      }
+    }
   }
 }
 

@@ -321,14 +321,51 @@ TEST(Cmaes, RosenbrockTenReachesOneEMinusEightWithinTwentyThousandEvaluations) {
 TEST(Cmaes, RestartsSolveRastriginTen) {
   // Rastrigin 10-D is solved reliably only with a population much larger than the default
   // (Hansen and Kern 2004, PPSN); IPOP and BIPOP get there by restarts. BBOB-2009's BIPOP-CMA-ES
-  // data on Rastrigin in 10-D (f15) put the cost on the order of 1e5-1e6 evaluations.
+  // data on Rastrigin in 10-D (f15) put the cost on the order of 1e5-1e6 evaluations. Without
+  // the coordinate search, which solves this separable function by itself (next test).
   for (const std::string restarts : {"ipop", "bipop"}) {
     int reached = 0;
     for (std::uint64_t seed = 1; seed <= 7; ++seed)
-      if (run(make_problem("rastrigin-10"), {{"restarts", restarts}}, 400000, seed, 1e-8)
+      if (run(make_problem("rastrigin-10"),
+              {{"restarts", restarts}, {"coordinate_search", "false"}}, 400000, seed, 1e-8)
               .termination == Termination::target_reached)
         ++reached;
     EXPECT_GE(reached, 6) << restarts;
+  }
+}
+
+TEST(Cmaes, SolvesTheSeparableRastriginsOfBbobByItsCoordinateSearch) {
+  // BBOB's f3 (separable Rastrigin) and f4 (Bueche-Rastrigin) in 10-D: 10^10 local minima, and
+  // without the coordinate search cmaes reached f_opt + 1e-8 in 3 and 0 of COCO's 15 trials at
+  // 1e6 evaluations (the README's BBOB section). After the first run the separability test
+  // passes, and the sweeps end at the optimum within a few thousand evaluations.
+  for (const int f : {3, 4})
+    for (int instance = 1; instance <= 3; ++instance) {
+      const Problem problem = make_problem("bbob-f" + std::to_string(f) +
+                                           "-10:instance=" + std::to_string(instance));
+      ASSERT_TRUE(problem.best_known.has_value());
+      const double target = problem.best_known->value + 1e-8;
+      for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+        const RunResult with = run(problem, {}, 30000, seed, target);
+        EXPECT_EQ(with.termination, Termination::target_reached) << problem.id << ": " << with.message;
+        const RunResult without = run(problem, {{"coordinate_search", "false"}}, 30000, seed, target);
+        EXPECT_NE(without.termination, Termination::target_reached) << problem.id;
+      }
+    }
+}
+
+TEST(Cmaes, OnACoupledFunctionTheCoordinateSearchCostsOnlyItsTest) {
+  // BBOB's rotated Rastrigin (f15) in 5-D fails the separability test, which draws from a random
+  // stream of its own: the restarts are the runs they would be without it, each 2 n + 1
+  // evaluations later.
+  const Problem problem = make_problem("bbob-f15-5:instance=1");
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const RunResult with = run(problem, {{"max_restarts", "4"}}, 1000000, seed);
+    const RunResult without =
+        run(problem, {{"max_restarts", "4"}, {"coordinate_search", "false"}}, 1000000, seed);
+    EXPECT_EQ(with.best_f, without.best_f) << seed;
+    EXPECT_EQ(with.evaluations, without.evaluations + 11) << seed;
+    EXPECT_EQ(with.message, without.message) << seed;
   }
 }
 

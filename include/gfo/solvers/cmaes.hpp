@@ -227,6 +227,7 @@ struct CmaesOptions {
   double budget_ratio = 3.0;         // BIPOP: budget of the regime that found the best, per other
   double global_share = 0.5;         // BIPOP: small runs at the default lambda and sigma0
   double tol_worse = 0.01;           // WorseThanBest: recent range per distance above earlier best
+  bool coordinate_search = true;     // after the first run: separability test, coordinate sweep
 
   // Names, rules and meanings of the fields (options.hpp).
   static const OptionTable<CmaesOptions>& table();
