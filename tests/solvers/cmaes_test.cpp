@@ -341,14 +341,16 @@ TEST(Cmaes, SolvesTheSeparableRastriginsOfBbobByItsCoordinateSearch) {
   // passes, and the sweeps end at the optimum within a few thousand evaluations.
   for (const int f : {3, 4})
     for (int instance = 1; instance <= 3; ++instance) {
-      const Problem problem = make_problem("bbob-f" + std::to_string(f) +
-                                           "-10:instance=" + std::to_string(instance));
+      const Problem problem =
+          make_problem("bbob-f" + std::to_string(f) + "-10:instance=" + std::to_string(instance));
       ASSERT_TRUE(problem.best_known.has_value());
       const double target = problem.best_known->value + 1e-8;
       for (std::uint64_t seed = 1; seed <= 2; ++seed) {
         const RunResult with = run(problem, {}, 30000, seed, target);
-        EXPECT_EQ(with.termination, Termination::target_reached) << problem.id << ": " << with.message;
-        const RunResult without = run(problem, {{"coordinate_search", "false"}}, 30000, seed, target);
+        EXPECT_EQ(with.termination, Termination::target_reached)
+            << problem.id << ": " << with.message;
+        const RunResult without =
+            run(problem, {{"coordinate_search", "false"}}, 30000, seed, target);
         EXPECT_NE(without.termination, Termination::target_reached) << problem.id;
       }
     }
