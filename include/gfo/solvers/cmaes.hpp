@@ -175,19 +175,43 @@
 // wider (sigma0 0.3 for the large runs: 0.8737, seed 1; 0.25: 0.8923; 0.15: 0.8893). With
 // `max_restarts` = -1 (the default) the restarts go on until the evaluator's budget, target or
 // time limit ends the run; otherwise the solver returns after that many restarts (small and
-// large ones alike), saying which rule stopped the last run.
+// large ones alike), saying which rule stopped the last run. The shares of this paragraph were
+// measured before the coordinate search (below), which now solves f3 and f4 whatever the
+// restarts do; with it, a factor 3 is still no better (seeds 1-8: 0.9835, 0.9724, 0.9704,
+// 0.9572 against 0.9866, 0.9758, 0.9700, 0.9571; f17 faster, aRT 2.6e4 against 3.0e4, f19
+// solved in 100 of 120 trials against 81, f21 slower, 6.9e4 against 4.8e4).
+//
+// Coordinate search (`coordinate_search`, with restarts; coordinate_search.hpp). After the first
+// run, the objective is tested for additive separability, f(x) = g_1(x_1) + ... + g_n(x_n):
+// 2 n + 1 evaluations around the first run's best, drawn from a random stream of their own so
+// that the restarts draw what they would without the test. If it passes, sweeps of
+// one-dimensional global searches along the coordinates start from that best (at most 3 sweeps
+// of at most n (101 + 6 * 40) evaluations), and the restarts go on with the best so far. Neither
+// counts to a BIPOP regime. This is the line-search part of HCMA (Loshchilov, Schoenauer and
+// Sebag 2013), which runs STEP along the coordinates beside its BIPOP-CMA-ES: CMA-ES draws in
+// every direction at once and does not see that a separable function with a local minimum per
+// period and coordinate (10^n of them) is n one-dimensional problems. Why on: on BBOB (as for
+// the restarts above, seeds 1-8) the share solved in 2, 3, 5 and 10-D is 0.9866, 0.9758, 0.9700,
+// 0.9571 against 0.9866, 0.9658, 0.9237, 0.8916 without it: the separable Rastrigin (f3) and
+// Bueche-Rastrigin (f4) are solved in every trial (10-D aRT at 1e-8 6.0e3 and 6.1e3, against 3
+// and 0 of 15 trials solved at 1e6 on seed 1). On a function that fails the test the runs are
+// those without it, 2 n + 1 evaluations later (21 in 10-D); the separable f1, f2 and f5 are
+// solved by the first run, before the test.
 //
 // Measured with the defaults (`gfobench solve --budget 100000 --seed S`, S = 1..11, median best,
 // worst in parentheses): robot-apr20-case1..3 2.1e-12 (3.8e-10), 2.3e-12 (1.6e-9), 2.5e-12
 // (1.2e-7) N; case 4 46.09305941 N, the best known value, in 11 of 11 trials; rosenbrock-10
-// 8.4e-16 (1.3e-15); ackley-10 7.9e-14 (1.3e-13); rastrigin-10 6.3e-13, 8 of 11 below 1e-8 (the
-// others 1.9e-6, 0.99, 0.99). The version before WorseThanBest, global_share and the Cholesky
-// factor (budget_ratio 2) had cases 1-3 at 1.9e-12 (5.8e-9), 3.0e-12 (7.7e-7), 2.9e-12 (5.6e-8)
-// N, case 4 in 8 of 11 and rastrigin-10 at 2.7e-14, 6 of 11 below 1e-8. BBOB's figures with
+// 8.4e-16 (1.3e-15); ackley-10 7.9e-14 (1.3e-13); rastrigin-10 0 (0), by the coordinate search
+// (without it 6.3e-13, 8 of 11 below 1e-8, the others 1.9e-6, 0.99, 0.99). The robot's cases
+// fail the separability test, and their figures are those without the coordinate search. The
+// version before WorseThanBest, global_share and the Cholesky factor (budget_ratio 2) had cases
+// 1-3 at 1.9e-12 (5.8e-9), 3.0e-12 (7.7e-7), 2.9e-12 (5.6e-8) N, case 4 in 8 of 11 and
+// rastrigin-10 at 2.7e-14, 6 of 11 below 1e-8. BBOB's figures with
 // the defaults, against pagmo's CMA-ES and BBOB-2009's best: the README's BBOB section.
 //
-// All randomness comes from one gfo::Rng (standard normals by Marsaglia's polar method), the
-// linear algebra is Eigen's without threads: the same seed gives the same run, bit for bit.
+// All randomness comes from two gfo::Rng seeded from the run's seed (the runs', with standard
+// normals by Marsaglia's polar method, and the separability test's), the linear algebra is
+// Eigen's without threads: the same seed gives the same run, bit for bit.
 #pragma once
 
 #include <cstddef>
