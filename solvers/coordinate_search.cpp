@@ -24,17 +24,25 @@ bool additively_separable(Evaluator& evaluator, std::span<const double> base, Rn
   for (std::size_t j = 0; j < n; ++j)
     drawn[j] = std::clamp(rng.uniform(evaluator.lower()[j], evaluator.upper()[j]),
                           evaluator.lower()[j], evaluator.upper()[j]);
-  // Rows: base; base with coordinate j drawn (1 + j); base with j and j + 1 drawn (1 + n + j).
-  std::vector<double> points((2 * n + 1) * n);
-  for (std::size_t row = 0; row < 2 * n + 1; ++row)
-    std::copy(base.begin(), base.end(), points.begin() + static_cast<std::ptrdiff_t>(row * n));
-  for (std::size_t j = 0; j < n; ++j) {
-    points[(1 + j) * n + j] = drawn[j];
-    points[(1 + n + j) * n + j] = drawn[j];
-    points[(1 + n + j) * n + (j + 1) % n] = drawn[(j + 1) % n];
+  // Row r: the base (r = 0); the base with coordinate j drawn (r = 1 + j); with j and j + 1
+  // drawn (r = 1 + n + j). Evaluated kBatchRows at a time, so that the points take O(n) memory,
+  // not O(n^2).
+  const std::size_t rows = 2 * n + 1;
+  std::vector<double> values(rows), points;
+  for (std::size_t first = 0; first < rows; first += kBatchRows) {
+    const std::size_t count = std::min(kBatchRows, rows - first);
+    points.resize(count * n);
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto row = points.begin() + static_cast<std::ptrdiff_t>(k * n);
+      std::copy(base.begin(), base.end(), row);
+      const std::size_t r = first + k;
+      if (r >= 1 && r <= n) row[static_cast<std::ptrdiff_t>(r - 1)] = drawn[r - 1];
+      if (r > n)
+        for (const std::size_t j : {r - 1 - n, (r - n) % n})
+          row[static_cast<std::ptrdiff_t>(j)] = drawn[j];
+    }
+    evaluator.evaluate_batch(points, std::span<double>(values).subspan(first, count));
   }
-  std::vector<double> values(2 * n + 1);
-  evaluator.evaluate_batch(points, values);
   double largest = 0.0;
   for (const double v : values) {
     if (!std::isfinite(v)) return false;

@@ -33,9 +33,10 @@ bool separable(const std::string& id, std::uint64_t seed) {
 
 TEST(CoordinateSearch, TheTestPassesSeparableFunctionsAndFailsTheOthers) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    for (const std::string id : {"sphere-10", "rastrigin-10", "rastrigin-2"})
+    // 300-D: the 601 points in three batches.
+    for (const std::string id : {"sphere-10", "rastrigin-10", "rastrigin-2", "sphere-300"})
       EXPECT_TRUE(separable(id, seed)) << id << ", seed " << seed;
-    for (const std::string id : {"rosenbrock-10", "ackley-10", "rosenbrock-2"})
+    for (const std::string id : {"rosenbrock-10", "ackley-10", "rosenbrock-2", "rosenbrock-300"})
       EXPECT_FALSE(separable(id, seed)) << id << ", seed " << seed;
     for (int f = 1; f <= 24; ++f)
       for (const int d : {2, 10}) {

@@ -21,6 +21,7 @@ namespace gfo::coordinate_search {
 
 // How the test and the sweep are sized.
 inline constexpr double kSeparableTolerance = 1e-9;  // |interaction| per largest |value|
+inline constexpr std::size_t kBatchRows = 256;       // points per batch of the test
 inline constexpr std::size_t kGridIntervals = 100;   // first points per coordinate, minus one
 inline constexpr std::size_t kCandidates = 3;        // local minima refined per round
 inline constexpr std::size_t kMaxRounds = 40;        // refinement rounds per coordinate
@@ -31,8 +32,8 @@ inline constexpr std::size_t kMaxSweeps = 3;         // sweeps of one search
 // mod n), with a_i drawn uniformly on coordinate i's side of the box,
 // f(base + a_i, a_i+1) - f(base + a_i) - f(base + a_i+1) + f(base) (each a replacing that
 // coordinate) is zero up to kSeparableTolerance times the largest |value|. 2 n + 1 evaluations
-// in one batch; false at once if any value is not finite, and for a constrained problem without
-// evaluating (its constraints may couple the coordinates). One coordinate is separable.
+// in batches of kBatchRows; false if any value is not finite, and for a constrained problem
+// without evaluating (its constraints may couple the coordinates). One coordinate is separable.
 bool additively_separable(Evaluator& evaluator, std::span<const double> base, Rng& rng);
 
 // One sweep over the coordinates in order, from x (of value `value`): on coordinate j the others
