@@ -70,7 +70,7 @@ const OptionTable<CmaesOptions>& CmaesOptions::table() {
         .range(0.0, 1.0);
     t.option(&O::coordinate_search, "coordinate_search",
              "with restarts, after the first run: a test of additive separability (2 n + 1 "
-             "evaluations) and, if it passes, one sweep of one-dimensional global searches along "
+             "evaluations) and, if it passes, sweeps of one-dimensional global searches along "
              "the coordinates");
     return t;
   }();

@@ -359,7 +359,7 @@ TEST(Cmaes, SolvesTheSeparableRastriginsOfBbobByItsCoordinateSearch) {
 TEST(Cmaes, OnACoupledFunctionTheCoordinateSearchCostsOnlyItsTest) {
   // BBOB's rotated Rastrigin (f15) in 5-D fails the separability test, which draws from a random
   // stream of its own: the restarts are the runs they would be without it, each 2 n + 1
-  // evaluations later.
+  // evaluations later (no test point beats the first run's best here).
   const Problem problem = make_problem("bbob-f15-5:instance=1");
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const RunResult with = run(problem, {{"max_restarts", "4"}}, 1000000, seed);

@@ -195,8 +195,10 @@
 // 0.9571 against 0.9866, 0.9658, 0.9237, 0.8916 without it: the separable Rastrigin (f3) and
 // Bueche-Rastrigin (f4) are solved in every trial (10-D aRT at 1e-8 6.0e3 and 6.1e3, against 3
 // and 0 of 15 trials solved at 1e6 on seed 1). On a function that fails the test the runs are
-// those without it, 2 n + 1 evaluations later (21 in 10-D); the separable f1, f2 and f5 are
-// solved by the first run, before the test.
+// those without it, 2 n + 1 evaluations later (21 in 10-D), unless a test point (the first
+// run's best with one or two coordinates drawn anew) is better than that best and changes the
+// restarts' best so far (on BBOB's f20 in 5-D, 2 of seed 1's 15 trials); the separable f1, f2
+// and f5 are solved by the first run, before the test.
 //
 // Measured with the defaults (`gfobench solve --budget 100000 --seed S`, S = 1..11, median best,
 // worst in parentheses): robot-apr20-case1..3 2.1e-12 (3.8e-10), 2.3e-12 (1.6e-9), 2.5e-12
