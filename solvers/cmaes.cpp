@@ -692,12 +692,10 @@ std::string Cmaes::minimize(Evaluator& evaluator, std::uint64_t seed) const {
     // evaluations count to neither BIPOP regime.
     if (restart == 0 && options_.coordinate_search && evaluator.has_best()) {
       Rng test_rng(derive_seed(seed, "coordinate_search"));
-      const std::vector<double> base = evaluator.best_x();
+      std::vector<double> x = evaluator.best_x();
       const double value = evaluator.best_f();
-      if (coordinate_search::additively_separable(evaluator, base, test_rng)) {
-        std::vector<double> x = base;
+      if (coordinate_search::additively_separable(evaluator, x, test_rng))
         coordinate_search::search(evaluator, x, value);
-      }
     }
   }
 }

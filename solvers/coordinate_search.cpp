@@ -2,19 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <utility>
 
 namespace gfo::coordinate_search {
-
-namespace {
-
-// NaN ranks last, as an infeasible value.
-double ranked(double value) {
-  return std::isnan(value) ? std::numeric_limits<double>::infinity() : value;
-}
-
-}  // namespace
 
 bool additively_separable(Evaluator& evaluator, std::span<const double> base, Rng& rng) {
   const std::size_t n = evaluator.dimension();
@@ -74,10 +64,10 @@ double sweep(Evaluator& evaluator, std::vector<double>& x, double value) {
       }
       evaluator.evaluate_batch(points, values);
       for (std::size_t k = 0; k < offers.size(); ++k)
-        line.emplace_back(offers[k], ranked(values[k]));
+        line.emplace_back(offers[k], values[k]);
       std::sort(line.begin(), line.end());
     };
-    line.assign(1, {x[j], ranked(value)});
+    line.assign(1, {x[j], value});
     offers.clear();
     for (std::size_t k = 0; k <= kGridIntervals; ++k)
       offers.push_back(k == kGridIntervals
@@ -119,7 +109,7 @@ double sweep(Evaluator& evaluator, std::vector<double>& x, double value) {
 double search(Evaluator& evaluator, std::vector<double>& x, double value) {
   for (std::size_t k = 0; k < kMaxSweeps; ++k) {
     const double swept = sweep(evaluator, x, value);
-    if (!(ranked(swept) < ranked(value))) return value;
+    if (!(swept < value)) return value;
     value = swept;
   }
   return value;
